@@ -1,0 +1,3 @@
+"""apxform: active perception for Jason BDI agents, by syntactic substitution."""
+
+__version__ = "0.1.0"

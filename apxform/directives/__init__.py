@@ -1,0 +1,1 @@
+"""Active-perception directive passes: AST -> AST."""

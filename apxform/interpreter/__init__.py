@@ -1,0 +1,1 @@
+"""A reference interpreter with Jason's reasoning cycle."""

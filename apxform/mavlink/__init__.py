@@ -1,0 +1,1 @@
+"""MAVLink shim: agent actions and percepts to a flight controller."""

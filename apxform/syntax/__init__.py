@@ -1,0 +1,1 @@
+"""Parse, represent and print Jason AgentSpeak."""
