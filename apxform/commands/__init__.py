@@ -1,0 +1,1 @@
+"""Click commands, one module each; ``apxform.cli`` assembles them lazily."""
