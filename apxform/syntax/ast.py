@@ -63,6 +63,10 @@ class Literal:
     ``namespace`` is ``None`` when not written, ``""`` for ``::lit``
     (the default namespace), otherwise the namespace atom, or a variable
     name (capitalised) for ``NS::lit``.
+    ``annots_tail`` is the tail of the annotation list (``p[a | T]`` has
+    ``annots=(a,)`` and ``annots_tail=Var("T")``), ``None`` when not written.
+    ``quoted`` is true when the functor was written in quotes (``'quoted'(1)``):
+    Jason keeps the quotes in the functor, so ``'a'`` and ``a`` differ.
     """
 
     functor: str
@@ -70,6 +74,8 @@ class Literal:
     annots: tuple[Term, ...] = ()
     negated: bool = False
     namespace: str | None = None
+    annots_tail: Term | None = None
+    quoted: bool = False
     span: Span | None = _span()
 
     @property
@@ -92,6 +98,7 @@ class Var:
 
     name: str
     annots: tuple[Term, ...] = ()
+    annots_tail: Term | None = None
     span: Span | None = _span()
 
     @property
@@ -222,7 +229,8 @@ class Fork:
 class Plan:
     """``@label trigger : context <: goal_condition <- body`` (and Jason-ER sub-plans).
 
-    ``label`` is a ``Literal`` (``@l(1)[atomic]``); ``@[a]`` has functor ``""``.
+    ``label`` is a ``Literal`` (``@l(1)[atomic]``); ``@[a]`` has functor ``""``;
+    a plan term may have a variable label (``{ @L +!g <- b }``).
     ``context`` and ``body`` are ``None``/empty when not written.
     ``subplans`` is ``None`` when the plan has no ``{ ... }`` sub-plan block.
     """
@@ -230,7 +238,7 @@ class Plan:
     trigger: Trigger
     context: Term | None = None
     body: Body = Body()
-    label: Literal | None = None
+    label: Literal | Var | None = None
     goal_condition: Term | None = None
     subplans: tuple[Plan, ...] | None = None
     span: Span | None = _span()

@@ -1,0 +1,88 @@
+"""Located diagnostics: errors and warnings as values, rendered for a Jason user.
+
+Every stage (parser, directive passes, interpreter loading, CLI) reports
+user mistakes as :class:`Diagnostic` values; a stage that cannot go on raises
+:class:`DiagnosticError` holding them. Only the CLI turns them into text with
+:func:`render` and an exit status.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal as TypingLiteral
+
+from apxform.syntax.ast import Span
+
+Severity = TypingLiteral["error", "warning"]
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    """One error or warning, with where it is and what would have been right there."""
+
+    severity: Severity
+    message: str
+    span: Span | None
+    expected: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
+
+
+class DiagnosticError(Exception):
+    """Raised when diagnostics stop a stage; ``diagnostics`` holds at least one error."""
+
+    def __init__(self, diagnostics: list[Diagnostic]) -> None:
+        self.diagnostics = list(diagnostics)
+        first = self.diagnostics[0] if self.diagnostics else None
+        text = "no diagnostics" if first is None else _headline(first)
+        super().__init__(text)
+
+
+def error(message: str, span: Span | None, expected: tuple[str, ...] = (),
+          notes: tuple[str, ...] = ()) -> Diagnostic:
+    """An error diagnostic."""
+    return Diagnostic("error", message, span, expected, notes)
+
+
+def warning(message: str, span: Span | None, notes: tuple[str, ...] = ()) -> Diagnostic:
+    """A warning diagnostic."""
+    return Diagnostic("warning", message, span, (), notes)
+
+
+def _headline(diagnostic: Diagnostic) -> str:
+    where = f"{diagnostic.span}: " if diagnostic.span is not None else ""
+    return f"{where}{diagnostic.severity}: {diagnostic.message}"
+
+
+def _source_line(source: str, span: Span) -> str | None:
+    lines = source.splitlines()
+    if 1 <= span.line <= len(lines):
+        return lines[span.line - 1]
+    return None
+
+
+def join_words(words: tuple[str, ...] | list[str]) -> str:
+    """``a``, ``a or b``, ``a, b or c``: how the expected alternatives are listed."""
+    words = list(words)
+    if len(words) <= 1:
+        return "".join(words)
+    return ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def render(diagnostic: Diagnostic, source: str | None) -> str:
+    """``file:line:col: error: message``, the source line, a caret, then expected/notes.
+
+    The caret line copies the tabs of the source line so the caret lines up.
+    """
+    out = [_headline(diagnostic)]
+    if source is not None and diagnostic.span is not None:
+        line = _source_line(source, diagnostic.span)
+        if line is not None:
+            prefix = line[: max(diagnostic.span.column - 1, 0)]
+            pad = "".join("\t" if ch == "\t" else " " for ch in prefix)
+            out.append(f"  {line}")
+            out.append(f"  {pad}^")
+    if diagnostic.expected:
+        out.append(f"  expected: {join_words(diagnostic.expected)}")
+    for note in diagnostic.notes:
+        out.append(f"  note: {note}")
+    return "\n".join(out)

@@ -1,0 +1,399 @@
+"""Print AST nodes as AgentSpeak source that Jason reads back to the same structure.
+
+``print_term`` prints any term, body or plan node canonically: minimal
+parentheses for Jason's precedence, strings re-escaped, numbers as Jason
+writes them. ``print_program`` keeps every component a pass did not change
+as its original text (with the comments and spacing before it), so a
+rewrite gives a minimal diff.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from decimal import Decimal
+from functools import lru_cache
+
+from apxform.syntax.ast import (
+    Belief,
+    BinOp,
+    Body,
+    BodyLiteral,
+    Directive,
+    DirectiveBlock,
+    For,
+    Fork,
+    If,
+    InitialGoal,
+    ListTerm,
+    Literal,
+    Number,
+    Plan,
+    Program,
+    Rule,
+    String,
+    Trigger,
+    UnOp,
+    Var,
+    While,
+)
+
+__all__ = ["format_number", "print_item", "print_program", "print_term"]
+
+# binding strength, loosest first; `not` and unary operators are prefix levels
+_OR, _AND, _NOT, _REL, _ADD, _MUL, _POW, _UNARY, _PRIMARY = range(1, 10)
+_BINARY = {
+    "|": _OR, "&": _AND,
+    "<": _REL, "<=": _REL, ">": _REL, ">=": _REL, "==": _REL, "\\==": _REL, "=": _REL, "=..": _REL,
+    "+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW,
+}
+# the level each operand must reach to go without parentheses (left, right)
+_OPERANDS = {
+    _OR: (_AND, _OR), _AND: (_NOT, _AND), _REL: (_ADD, _ADD),
+    _ADD: (_ADD, _MUL), _MUL: (_MUL, _POW), _POW: (_UNARY, _POW),
+}
+_PLAIN_ATOM = re.compile(r"(?:[a-z]|\.[A-Za-z0-9_])(?:[A-Za-z0-9_]|\.[A-Za-z0-9_])*\Z")
+# `not` is read as the operator wherever a term may start; other keywords (div, if, begin...)
+# read as atoms in term positions
+_KEYWORDS = frozenset({"not"})
+_TRIGGER_TYPES = {"achieve": "!", "test": "?", "belief": ""}
+_LONG_PLAN = 80
+
+
+def format_number(value: float) -> str:
+    """A number as Jason writes it: integral values without a decimal part, others in
+    Java ``Double.toString`` form (``1.5E-4``, ``0.30000000000000004``)."""
+    if isinstance(value, int):
+        return str(value)
+    if math.isnan(value):
+        return "NaN"
+    if math.isinf(value):
+        return "Infinity" if value > 0 else "-Infinity"
+    if value.is_integer() and abs(value) < 2.0**63:
+        return str(int(value))
+    sign = "-" if value < 0 else ""
+    magnitude = abs(value)
+    _, digit_tuple, exponent = Decimal(repr(magnitude)).as_tuple()
+    digits = "".join(map(str, digit_tuple)).rstrip("0") or "0"
+    point = len(digit_tuple) + int(exponent)  # value = 0.<digits> * 10**point
+    if 1e-3 <= magnitude < 1e7:
+        if point <= 0:
+            text = "0." + "0" * -point + digits
+        elif point >= len(digits):
+            text = digits + "0" * (point - len(digits)) + ".0"
+        else:
+            text = digits[:point] + "." + digits[point:]
+        return sign + text
+    mantissa = digits[0] + "." + (digits[1:] or "0")
+    return f"{sign}{mantissa}E{point - 1}"
+
+
+def _string(value: str) -> str:
+    return '"' + value.replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def _functor(name: str, quoted: bool) -> str:
+    if quoted or name in _KEYWORDS or not _PLAIN_ATOM.match(name):
+        return f"'{name}'"
+    return name
+
+
+def _annots(annots: tuple, tail: object) -> str:
+    if not annots and tail is None:
+        return ""
+    return _list_text(annots, tail)
+
+
+def _list_text(items: tuple, tail: object) -> str:
+    text = ",".join(_expr(x, _AND) for x in items)
+    if tail is not None:
+        text += "|" + _expr(tail, _AND)
+    return f"[{text}]"
+
+
+def _literal(t: Literal) -> str:
+    if t.namespace is None:
+        prefix = ""
+    elif t.namespace == "":
+        prefix = "::"
+    else:
+        prefix = _functor(t.namespace, False) if t.namespace[:1].islower() else t.namespace
+        prefix += "::"
+    if t.negated:
+        prefix += "~"
+    text = prefix + _functor(t.functor, t.quoted)
+    if t.args:
+        text += "(" + ",".join(_expr(a, _OR) for a in t.args) + ")"
+    return text + _annots(t.annots, t.annots_tail)
+
+
+def _level(t: object) -> int:
+    if type(t) is BinOp:
+        return _BINARY[t.op]
+    if type(t) is UnOp:
+        return _NOT if t.op == "not" else _UNARY
+    return _PRIMARY
+
+
+def _expr(t: object, need: int) -> str:
+    """``t`` printed so that it binds at least as tightly as ``need``."""
+    text = _bare(t)
+    return f"({text})" if _level(t) < need else text
+
+
+def _bare(t: object) -> str:
+    kind = type(t)
+    if kind is Literal:
+        return _literal(t)  # type: ignore[arg-type]
+    if kind is Var:
+        return t.name + _annots(t.annots, t.annots_tail)  # type: ignore[union-attr]
+    if kind is Number:
+        return format_number(t.value)  # type: ignore[union-attr]
+    if kind is String:
+        return _string(t.value)  # type: ignore[union-attr]
+    if kind is ListTerm:
+        return _list_text(t.items, t.tail)  # type: ignore[union-attr]
+    if kind is BinOp:
+        level = _BINARY[t.op]  # type: ignore[union-attr]
+        left_need, right_need = _OPERANDS[level]
+        return f"{_expr(t.left, left_need)} {t.op} {_expr(t.right, right_need)}"  # type: ignore[union-attr]
+    if kind is UnOp:
+        return _unary(t)  # type: ignore[arg-type]
+    if kind is Trigger:
+        return "{ " + _trigger(t) + " }"  # type: ignore[arg-type]
+    if kind is Plan:
+        return "{ " + _plan(t, multiline=False) + " }"  # type: ignore[arg-type]
+    if kind is Rule:
+        return "{ " + _literal(t.head) + " :- " + _expr(t.body, _OR) + " }"  # type: ignore[union-attr]
+    if kind is Body:
+        return _code_body(t)  # type: ignore[arg-type]
+    raise TypeError(f"not a term: {t!r}")
+
+
+def _unary(t: UnOp) -> str:
+    if t.op == "not":
+        return "not " + _expr(t.operand, _NOT)
+    operand = t.operand
+    if type(operand) is Number and format_number(operand.value)[:1].isdigit():
+        # `-2` would read back as the number -2, not as a negation
+        return f"{t.op}({_bare(operand)})"
+    text = _expr(operand, _UNARY)
+    if text[:1] in "+-":
+        return f"{t.op} {text}"
+    return t.op + text
+
+
+def _trigger(t: Trigger) -> str:
+    return t.op + _TRIGGER_TYPES[t.type] + _bare(t.literal)
+
+
+def _label(label: Literal | Var) -> str:
+    if type(label) is Var:
+        return "@" + _bare(label)
+    if label.functor == "" and not label.args:
+        return "@" + _list_text(label.annots, label.annots_tail)
+    return "@" + _literal(label)
+
+
+def _plan(p: Plan, multiline: bool) -> str:
+    head = _trigger(p.trigger)
+    if p.label is not None:
+        head = _label(p.label) + " " + head
+    if p.context is not None:
+        head += " : " + _expr(p.context, _OR)
+    if p.goal_condition is not None:
+        head += " <: " + _expr(p.goal_condition, _OR)
+    text = head
+    if p.body.formulas:
+        formulas = [_formula(f) for f in p.body.formulas]
+        one_line = head + " <- " + "; ".join(formulas)
+        if not multiline or (len(one_line) <= _LONG_PLAN and "\n" not in one_line):
+            text = one_line
+        else:
+            text = head + "\n   <- " + ";\n      ".join(formulas)
+    if p.subplans is not None:
+        inner = " ".join(_plan(s, multiline=False) + "." for s in p.subplans)
+        text += " { " + inner + " }" if inner else " { }"
+    return text
+
+
+def _formula(f: object) -> str:
+    kind = type(f)
+    if kind is BodyLiteral:
+        if f.op == "":  # type: ignore[union-attr]
+            return _expr(f.term, _OR)  # type: ignore[union-attr]
+        return f.op + _bare(f.term)  # type: ignore[union-attr]
+    if kind is If:
+        parts = []
+        for i, (condition, body) in enumerate(f.branches):  # type: ignore[union-attr]
+            word = "if" if i == 0 else "elif"
+            parts.append(f"{word} ({_expr(condition, _OR)}) {_block(body)}")
+        if f.else_body is not None:  # type: ignore[union-attr]
+            parts.append("else " + _block(f.else_body))  # type: ignore[union-attr]
+        return " ".join(parts)
+    if kind is While:
+        return f"while ({_expr(f.condition, _OR)}) {_block(f.body)}"  # type: ignore[union-attr]
+    if kind is For:
+        return f"for ({_expr(f.condition, _OR)}) {_block(f.body)}"  # type: ignore[union-attr]
+    if kind is Fork:
+        return f" {f.op} ".join(_branch(b) for b in f.branches)  # type: ignore[union-attr]
+    if kind is Body:
+        return "(" + _body(f) + ")"  # type: ignore[arg-type]
+    raise TypeError(f"not a body formula: {f!r}")
+
+
+def _branch(b: Body) -> str:
+    if len(b.formulas) == 1 and type(b.formulas[0]) not in (Fork, Body):
+        return _formula(b.formulas[0])
+    return "(" + _body(b) + ")"
+
+
+def _body(b: Body) -> str:
+    return "; ".join(_formula(f) for f in b.formulas)
+
+
+def _block(b: Body) -> str:
+    return "{ " + _body(b) + " }" if b.formulas else "{ }"
+
+
+def _is_belief_update(f: object) -> bool:
+    return type(f) is BodyLiteral and f.op in ("+", "-") and type(f.term) in (Literal, Var)
+
+
+def _code_body(b: Body) -> str:
+    if not b.formulas:
+        return "{ }"
+    first = b.formulas[0]
+    texts = [_formula(f) for f in b.formulas]
+    if _is_belief_update(first) and len(texts) == 1:
+        # `{ +b }` is a trigger; a body of just `+b` needs the `;`
+        return "{ " + texts[0] + "; }"
+    if type(first) is Fork and _is_belief_update(first.branches[0].formulas[0]) and len(
+            first.branches[0].formulas) == 1:
+        rest = f" {first.op} ".join(_branch(x) for x in first.branches[1:])
+        texts[0] = f"({_formula(first.branches[0].formulas[0])}) {first.op} {rest}"
+    return "{ " + "; ".join(texts) + " }"
+
+
+def print_term(term: object) -> str:
+    """Canonical source text of a term, body, body formula, trigger or plan node."""
+    kind = type(term)
+    if kind in (BodyLiteral, If, While, For, Fork):
+        return _formula(term)
+    if kind is Body:
+        return _body(term)  # type: ignore[arg-type]
+    if kind is Plan:
+        return _plan(term, multiline=False)  # type: ignore[arg-type]
+    if kind is Trigger:
+        return _trigger(term)  # type: ignore[arg-type]
+    if kind is Rule:
+        return _literal(term.head) + " :- " + _expr(term.body, _OR)  # type: ignore[union-attr]
+    return _expr(term, _OR)
+
+
+def print_item(item: object) -> str:
+    """Canonical source text of one agent component, ending with its ``.`` (or ``}``)."""
+    kind = type(item)
+    if kind is Belief:
+        return _literal(item.literal) + "."  # type: ignore[union-attr]
+    if kind is Rule:
+        return _literal(item.head) + " :- " + _expr(item.body, _OR) + "."  # type: ignore[union-attr]
+    if kind is InitialGoal:
+        return item.op + _literal(item.literal) + "."  # type: ignore[union-attr]
+    if kind is Plan:
+        return _plan(item, multiline=True) + "."  # type: ignore[arg-type]
+    if kind is Directive:
+        return "{ " + _directive_head(item.name, item.args) + " }"  # type: ignore[union-attr]
+    if kind is DirectiveBlock:
+        inner = "\n".join(print_item(x) for x in item.items)  # type: ignore[union-attr]
+        head = "{ begin " + _directive_head(item.name, item.args) + " }\n"  # type: ignore[union-attr]
+        return head + (inner + "\n" if inner else "") + "{ end }"
+    raise TypeError(f"not an agent component: {item!r}")
+
+
+def _directive_head(name: str, args: tuple) -> str:
+    text = _functor(name, False)
+    if args:
+        text += "(" + ",".join(_expr(a, _OR) for a in args) + ")"
+    return text
+
+
+# ---------------------------------------------------------------- span-preserving output
+
+
+@lru_cache(maxsize=8)
+def _originals(file: str, source: str) -> dict[int, tuple[object, int]] | None:
+    """Items as originally parsed, by start offset, with where their leading text begins."""
+    from apxform.syntax.errors import DiagnosticError
+    from apxform.syntax.parser import parse_program
+
+    try:
+        program = parse_program(source, file)
+    except DiagnosticError:
+        return None
+    found: dict[int, tuple[object, int]] = {}
+
+    def walk(items: tuple, lead: int) -> None:
+        for item in items:
+            found[item.span.start] = (item, lead)  # type: ignore[union-attr]
+            if type(item) is DirectiveBlock:
+                head_end = source.index("}", item.span.start) + 1  # type: ignore[union-attr]
+                walk(item.items, head_end)
+            lead = item.span.end  # type: ignore[union-attr]
+
+    walk(program.items, 0)
+    return found
+
+
+def _join(parts: list[str]) -> str:
+    out: list[str] = []
+    for part in parts:
+        if out and part and not out[-1][-1:].isspace() and not part[:1].isspace():
+            out.append("\n")
+        out.append(part)
+    return "".join(out)
+
+
+def _emit(items: tuple, file: str, source: str | None,
+          originals: dict[int, tuple[object, int]]) -> list[str]:
+    parts: list[str] = []
+    for item in items:
+        span = item.span
+        found = originals.get(span.start) if span is not None and span.file == file else None
+        if found is None or found[0].span != span:  # type: ignore[union-attr]
+            parts.append(print_item(item))
+            continue
+        original, lead = found
+        assert source is not None
+        leading = source[lead : span.start]
+        if original == item:
+            parts.append(leading + source[span.start : span.end])
+        elif type(item) is DirectiveBlock and type(original) is DirectiveBlock and (
+                item.name, item.args) == (original.name, original.args):
+            head_end = source.index("}", span.start) + 1
+            inner = _emit(item.items, file, source, originals)
+            last = original.items[-1].span.end if original.items else head_end
+            closing = source[last : span.end]
+            parts.append(leading + _join([source[span.start : head_end], *inner, closing]))
+        else:
+            parts.append(leading + print_item(item))
+    return parts
+
+
+def print_program(program: Program) -> str:
+    """The program as source text; unchanged components keep their original text.
+
+    A component is kept verbatim when its span points at a component of
+    ``program.source`` that is structurally equal to it; everything else is
+    printed canonically. The text after the last component is kept.
+    """
+    source = program.source
+    originals = _originals(program.file, source) if source is not None else None
+    parts = _emit(program.items, program.file, source, originals or {})
+    if source is not None and originals is not None:
+        ends = [item.span.end for item, _ in originals.values()]  # type: ignore[union-attr]
+        parts.append(source[max(ends, default=0):])
+    text = _join(parts)
+    if not text.endswith("\n"):
+        text += "\n"
+    return text
