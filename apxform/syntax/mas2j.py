@@ -1,0 +1,263 @@
+"""Parse Jason ``.mas2j`` project files.
+
+::
+
+    MAS uav {
+        infrastructure: Centralised
+        environment: my.Env(1, "x")
+        agents:
+            a1 file.asl [beliefs="b(1)", verbose=2] agentArchClass my.Arch #3;
+            bob;
+        directives: apply_ap = active_perception.Directive3;
+        aslSourcePath: "src/asl";
+    }
+
+The file is small and its grammar is line-oriented, so a hand-written
+recursive-descent reader is used; errors are located like the agent parser's.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from apxform.syntax.ast import Span
+from apxform.syntax.errors import DiagnosticError, error
+
+__all__ = ["AgentDecl", "MasProject", "parse_mas2j"]
+
+
+@dataclass(frozen=True, slots=True)
+class AgentDecl:
+    """One line of the ``agents:`` section."""
+
+    name: str
+    source: str
+    count: int = 1
+    options: dict[str, str] = field(default_factory=dict)
+    arch: str | None = None
+    ag_class: str | None = None
+    bb_class: str | None = None
+    host: str | None = None
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True, slots=True)
+class MasProject:
+    """A multi-agent system: its agents, environment and directives."""
+
+    name: str
+    infrastructure: str | None = None
+    environment: str | None = None
+    agents: list[AgentDecl] = field(default_factory=list)
+    directives: dict[str, str] = field(default_factory=dict)
+    asl_source_path: list[str] = field(default_factory=list)
+    classpath: list[str] = field(default_factory=list)
+    execution_control: str | None = None
+    file: str = "<string>"
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+_TOKEN = re.compile(
+    r"""(?P<ws>\s+|//[^\n]*|/\*.*?\*/)
+      | (?P<string>"(?:[^"\\\n]|\\.)*")
+      | (?P<word>[A-Za-z0-9_$.][A-Za-z0-9_$./\\-]*)
+      | (?P<punct>[{}:;\[\],=#()])
+    """,
+    re.VERBOSE | re.DOTALL,
+)
+_SECTIONS = ("infrastructure", "environment", "executionControl", "agents", "directives",
+             "classpath", "aslSourcePath", "sourcepath")
+
+
+@dataclass(frozen=True, slots=True)
+class _Tok:
+    kind: str  # "string", "word", "punct" or "end"
+    text: str
+    start: int
+
+
+class _Reader:
+    def __init__(self, text: str, file: str) -> None:
+        self.text = text
+        self.file = file
+        self.toks = self._tokens()
+        self.i = 0
+
+    def _tokens(self) -> list[_Tok]:
+        toks: list[_Tok] = []
+        pos = 0
+        while pos < len(self.text):
+            m = _TOKEN.match(self.text, pos)
+            if m is None:
+                what = "unterminated comment" if self.text.startswith("/*", pos) else (
+                    f"unexpected character {self.text[pos]!r}")
+                raise self.error_at(pos, what)
+            kind = m.lastgroup
+            if kind != "ws":
+                toks.append(_Tok(kind, m.group(0), pos))  # type: ignore[arg-type]
+            pos = m.end()
+        toks.append(_Tok("end", "", len(self.text)))
+        return toks
+
+    def span(self, start: int, end: int | None = None) -> Span:
+        end = start if end is None else end
+
+        def line_col(pos: int) -> tuple[int, int]:
+            line = self.text.count("\n", 0, pos) + 1
+            return line, pos - (self.text.rfind("\n", 0, pos) + 1) + 1
+
+        line, column = line_col(start)
+        end_line, end_column = line_col(end)
+        return Span(self.file, start, end, line, column, end_line, end_column)
+
+    def error_at(self, pos: int, message: str, expected: tuple[str, ...] = ()) -> DiagnosticError:
+        return DiagnosticError([error(message, self.span(pos), expected)])
+
+    @property
+    def tok(self) -> _Tok:
+        return self.toks[self.i]
+
+    def peek(self, offset: int = 1) -> _Tok:
+        return self.toks[min(self.i + offset, len(self.toks) - 1)]
+
+    def unexpected(self, *expected: str) -> DiagnosticError:
+        tok = self.tok
+        what = "end of file" if tok.kind == "end" else f"'{tok.text}'"
+        return self.error_at(tok.start, f"unexpected {what}", expected)
+
+    def take(self, text: str, what: str | None = None) -> _Tok:
+        if self.tok.text != text or self.tok.kind == "string":
+            raise self.unexpected(what or f"'{text}'")
+        tok = self.tok
+        self.i += 1
+        return tok
+
+    def word(self, what: str) -> _Tok:
+        if self.tok.kind != "word":
+            raise self.unexpected(what)
+        tok = self.tok
+        self.i += 1
+        return tok
+
+    def accept(self, text: str) -> bool:
+        if self.tok.kind != "string" and self.tok.text == text:
+            self.i += 1
+            return True
+        return False
+
+    def at_section(self) -> bool:
+        return self.tok.kind == "word" and self.tok.text in _SECTIONS and self.peek().text == ":"
+
+    # ------------------------------------------------------------ grammar
+
+    def project(self) -> MasProject:
+        start = self.tok.start
+        self.take("MAS", "'MAS' and the system's name")
+        name = self.word("the system's name").text
+        self.take("{")
+        values: dict = {"agents": [], "directives": {}, "asl_source_path": [], "classpath": []}
+        while not self.accept("}"):
+            if not self.at_section():
+                raise self.unexpected("a section such as 'agents:'", "'}'")
+            section = self.word("a section").text
+            self.take(":")
+            if section == "agents":
+                while not (self.at_section() or self.tok.text == "}" or self.tok.kind == "end"):
+                    values["agents"].append(self.agent())
+            elif section == "directives":
+                while self.tok.kind == "word" and not self.at_section():
+                    key = self.word("a directive name").text
+                    self.take("=", "'=' and the directive's class")
+                    values["directives"][key] = self.class_text()
+                    self.take(";")
+            elif section in ("aslSourcePath", "sourcepath", "classpath"):
+                paths = values["classpath" if section == "classpath" else "asl_source_path"]
+                while self.tok.kind == "string":
+                    paths.append(self.tok.text[1:-1])
+                    self.i += 1
+                    self.accept(";")
+            elif section == "environment":
+                values["environment"] = self.class_text()
+                if self.accept("at"):
+                    self.word("a host name")
+                self.accept(";")
+            else:
+                key = "infrastructure" if section == "infrastructure" else "execution_control"
+                values[key] = self.class_text()
+                self.accept(";")
+        if self.tok.kind != "end":
+            raise self.unexpected("end of file")
+        return MasProject(name, file=self.file, span=self.span(start, self.toks[self.i - 1].start + 1),
+                          **values)
+
+    def class_text(self) -> str:
+        """A class name with optional arguments, as written (``my.Env(1, "x")``)."""
+        first = self.word("a class name")
+        end = first.start + len(first.text)
+        if self.tok.text == "(" and self.tok.kind == "punct":
+            depth = 0
+            while True:
+                tok = self.tok
+                if tok.kind == "end":
+                    raise self.unexpected("')'")
+                self.i += 1
+                if tok.kind == "punct" and tok.text == "(":
+                    depth += 1
+                elif tok.kind == "punct" and tok.text == ")":
+                    depth -= 1
+                    if depth == 0:
+                        end = tok.start + 1
+                        break
+        return self.text[first.start : end]
+
+    def agent(self) -> AgentDecl:
+        name_tok = self.word("an agent name")
+        name = name_tok.text
+        source = name + ".asl"
+        if self.tok.kind == "word" and self.tok.text not in (
+                "agentArchClass", "agentClass", "beliefBaseClass", "at"):
+            source = self.tok.text
+            self.i += 1
+        elif self.tok.kind == "string":
+            source = self.tok.text[1:-1]
+            self.i += 1
+        options: dict[str, str] = {}
+        if self.accept("["):
+            while True:
+                key = self.word("an option name").text
+                self.take("=", "'=' and the option's value")
+                value = self.tok
+                if value.kind == "string":
+                    options[key] = value.text[1:-1]
+                elif value.kind == "word":
+                    options[key] = value.text
+                else:
+                    raise self.unexpected("the option's value")
+                self.i += 1
+                if self.accept("]"):
+                    break
+                self.take(",", "',' or ']'")
+        classes: dict[str, str | None] = {"agentArchClass": None, "agentClass": None,
+                                          "beliefBaseClass": None}
+        while self.tok.kind == "word" and self.tok.text in classes:
+            keyword = self.word("a keyword").text
+            classes[keyword] = self.class_text()
+        count = 1
+        if self.accept("#"):
+            number = self.word("the number of agents")
+            if not number.text.isdigit():
+                raise self.error_at(number.start, f"expected a number of agents, not '{number.text}'")
+            count = int(number.text)
+        host = None
+        if self.accept("at"):
+            host = self.word("a host name").text
+        end = self.take(";", "';' to end the agent declaration")
+        return AgentDecl(name, source, count, options, classes["agentArchClass"],
+                         classes["agentClass"], classes["beliefBaseClass"], host,
+                         span=self.span(name_tok.start, end.start + 1))
+
+
+def parse_mas2j(text: str, file: str = "<string>") -> MasProject:
+    """Parse the text of a ``.mas2j`` file; syntax errors raise ``DiagnosticError``."""
+    return _Reader(text, file).project()
