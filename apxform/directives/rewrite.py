@@ -1,0 +1,471 @@
+"""The syntactic substitution (thesis listing 3.9) over a whole program.
+
+Scopes: a ``{ begin ap(...) } ... { end }`` block rewrites what it holds with
+its own options; the Java library's ``{ apply_ap }`` rewrites what is above
+it; without either, the whole program is rewritten with the given options.
+Goal posts are annotated everywhere, because a goal can be posted from any
+plan. Generated plans take the place of the goal's first user plan; the bare
+entry plans, then the shared update/reveal plans, come last.
+
+Plan order (for ``provenance``) is the order the interpreter loads plans in:
+items in source order, the items of a directive block where the block is, the
+plans of an included file where its ``include`` is.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from apxform.directives.options import CHOICES, InvalidOptions, Options
+from apxform.directives.posts import EntryAnnots, goal_key, rewrite_goal_posts, rewrite_initial_goal
+from apxform.directives.runtime import RUNTIMES, common_items
+from apxform.directives.select import (
+    APLiteral,
+    SelectError,
+    find_ap_literals,
+    is_ap_plan,
+)
+from apxform.directives.shapes import (
+    GoalBuilder,
+    GoalPlan,
+    GoalShape,
+    UnsupportedAnnotation,
+    entry_annotations,
+)
+from apxform.directives.terms import walk_term
+from apxform.syntax.ast import (
+    BodyLiteral,
+    Directive,
+    DirectiveBlock,
+    InitialGoal,
+    Item,
+    Literal,
+    Number,
+    Plan,
+    Program,
+    Rule,
+    Span,
+)
+from apxform.syntax.errors import Diagnostic, DiagnosticError, error, warning
+
+#: failure annotations Jason adds to ``-!g`` events: not a reason to forward annotations
+_FAILURE_ANNOTS = frozenset(
+    {"error", "error_msg", "code", "code_src", "code_line", "env_failure_reason", "source"}
+)
+_LABEL = "l_"
+
+
+@dataclass(frozen=True, slots=True)
+class RewriteResult:
+    """The rewritten program, warnings, and for each output plan the input plan it stands for."""
+
+    program: Program
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    provenance: tuple[int | None, ...] = ()
+
+
+@dataclass(slots=True)
+class _Scope:
+    options: Options
+    items: list[Item]
+    span: Span | None
+
+
+def rewrite(
+    program: Program, options: Options | None = None, runtime: str = "internal-action"
+) -> RewriteResult:
+    """Rewrite ``program`` so a plain Jason cycle performs active perception.
+
+    ``options`` None means: take them from the program's ``{ begin ap(N) }``
+    blocks; ``{ apply_ap }`` and a program without directives need ``options``.
+    Raises :class:`DiagnosticError` for invalid options, input that already
+    contains generated plans, and AP contexts that cannot be rewritten.
+
+    >>> from apxform.syntax.parser import parse_program
+    >>> from apxform.syntax.printer import print_program
+    >>> result = rewrite(parse_program("!g. +!g : b[ap] <- go. +?b <- look."), Options.preset(2))
+    >>> print(print_program(result.program).splitlines()[0])
+    !g[ap].
+    """
+    if runtime not in RUNTIMES:
+        raise DiagnosticError([error(f"runtime must be one of {', '.join(RUNTIMES)}", None)])
+    if options is not None:
+        _valid(options, None)
+    return _Rewrite(program, options, runtime).run()
+
+
+def _valid(options: Options, span: Span | None) -> Options:
+    try:
+        return options.validate()
+    except InvalidOptions as exc:
+        raise DiagnosticError([error(f"invalid options: {exc}", span)]) from None
+
+
+class _Rewrite:
+    def __init__(self, program: Program, options: Options | None, runtime: str) -> None:
+        self.program = program
+        self.options = options
+        self.runtime = runtime
+        self.diagnostics: list[Diagnostic] = []
+        self.index: dict[int, int] = {}
+        self.all_plans: list[Plan] = []
+        self._number(program.items)
+        self.rule_heads = frozenset(
+            r.head.indicator for r in _all_items(program.items) if isinstance(r, Rule)
+        )
+        self.ap_plan_keys = {
+            goal_key(p.trigger.literal)
+            for p in self.all_plans
+            if is_ap_plan(p) and isinstance(p.trigger.literal, Literal)
+        }
+
+    # ---------------------------------------------------------------- input
+
+    def _number(self, items: tuple[Item, ...]) -> None:
+        for item in items:
+            if isinstance(item, Plan):
+                self.index[id(item)] = len(self.all_plans)
+                self.all_plans.append(item)
+            elif isinstance(item, DirectiveBlock):
+                self._number(item.items)
+            elif isinstance(item, Directive) and item.included is not None:
+                self._number(item.included.items)
+
+    def run(self) -> RewriteResult:
+        self._refuse_generated()
+        scopes, kept = self._scopes()
+        shapes: dict[tuple, GoalShape] = {}
+        entry: EntryAnnots = {}
+        owner: dict[tuple, tuple] = {}
+        errors: list[Diagnostic] = []
+        for scope in scopes:
+            for key, literal, plans in self._goals(scope, errors):
+                if key in shapes:
+                    errors.append(
+                        error(
+                            f"goal {_show(key)} is rewritten by two active-perception scopes",
+                            plans[0].plan.span,
+                        )
+                    )
+                    continue
+                builder = GoalBuilder(
+                    literal, plans, scope.options, self._forward(key, plans), self.runtime
+                )
+                try:
+                    shapes[key] = builder.build()
+                except UnsupportedAnnotation as exc:
+                    errors.append(_annotation_error(exc.literal))
+                    continue
+                entry[key] = entry_annotations(scope.options)
+                for goal_plan in plans:
+                    owner[id(goal_plan.plan)] = key
+        self._refuse_outside(owner, shapes, errors)
+        if errors:
+            raise DiagnosticError(errors)
+        items, provenance = self._emit(kept, shapes, owner, entry)
+        program = Program(tuple(items), self.program.file, self.program.source)
+        return RewriteResult(program, self.diagnostics, tuple(provenance))
+
+    def _refuse_generated(self) -> None:
+        for plan in self.all_plans:
+            literal = plan.trigger.literal
+            if not isinstance(literal, Literal) or plan.trigger.type != "achieve":
+                continue
+            atoms = {a.functor for a in literal.annots if isinstance(a, Literal) and not a.args}
+            generated = "rp" in atoms or (
+                "ap" in atoms and any(a.startswith(_LABEL) for a in atoms)
+            )
+            if literal.functor in ("update", "reveal") and "ap" in atoms:
+                generated = True
+            if generated:
+                raise DiagnosticError(
+                    [
+                        error(
+                            "this program already contains plans generated by apxform; "
+                            "rewriting it again would nest the rewrite",
+                            plan.span,
+                            notes=("run apxform on the original source instead",),
+                        )
+                    ]
+                )
+
+    def _scopes(self) -> tuple[list[_Scope], list[Item]]:
+        """The scopes to rewrite, and the top-level items with ap blocks flattened."""
+        items = self.program.items
+        blocks = [i for i in items if isinstance(i, DirectiveBlock) and i.name == "ap"]
+        applies = [i for i in items if isinstance(i, Directive) and i.name == "apply_ap"]
+        if len(applies) > 1:
+            raise DiagnosticError(
+                [error("only one { apply_ap } directive is allowed", applies[1].span)]
+            )
+        if blocks and applies:
+            raise DiagnosticError(
+                [error("use either { apply_ap } or { begin ap } blocks, not both", applies[0].span)]
+            )
+        if applies:
+            apply = applies[0]
+            options = self._need_options(apply.span, "{ apply_ap }")
+            position = items.index(apply)
+            scope = _Scope(options, list(items[:position]), apply.span)
+            return [scope], [*items[:position], *items[position + 1 :]]
+        if blocks:
+            scopes = []
+            kept: list[Item] = []
+            for item in items:
+                if isinstance(item, DirectiveBlock) and item.name == "ap":
+                    options = self._block_options(item)
+                    scopes.append(_Scope(options, list(item.items), item.span))
+                    kept.extend(item.items)
+                else:
+                    kept.append(item)
+            return scopes, kept
+        options = self._need_options(None, "this program")
+        return [_Scope(options, list(items), None)], list(items)
+
+    def _need_options(self, span: Span | None, what: str) -> Options:
+        if self.options is None:
+            raise DiagnosticError(
+                [
+                    error(
+                        f"{what} needs an approach: give --approach N (or option flags), "
+                        "a .mas2j directive, or write { begin ap(N) } ... { end }",
+                        span,
+                    )
+                ]
+            )
+        return self.options
+
+    def _block_options(self, block: DirectiveBlock) -> Options:
+        args = block.args
+        if not args:
+            return self._need_options(block.span, "{ begin ap }")
+        if len(args) == 1 and isinstance(args[0], Number):
+            try:
+                return Options.preset(int(args[0].value))
+            except InvalidOptions as exc:
+                raise DiagnosticError([error(str(exc), block.span)]) from None
+        values = {}
+        base = self.options or Options()
+        for arg in args:
+            if (
+                not isinstance(arg, Literal)
+                or arg.functor not in CHOICES
+                or len(arg.args) != 1
+                or not isinstance(arg.args[0], Literal)
+            ):
+                names = ", ".join(f"{name}(...)" for name in CHOICES)
+                raise DiagnosticError(
+                    [error(f"ap(...) takes an approach number or options {names}", arg.span)]
+                )
+            values[arg.functor] = arg.args[0].functor
+        return _valid(dataclasses.replace(base, **values), block.span)
+
+    def _goals(self, scope: _Scope, errors: list[Diagnostic]):
+        """(key, trigger literal, plans) of every AP goal of ``scope``, in source order."""
+        annotation = scope.options.annotation
+        marked: dict[tuple, list[APLiteral]] = {}
+        plans_of: dict[tuple, list[Plan]] = {}
+        for plan in _all_items(scope.items):
+            if not isinstance(plan, Plan):
+                continue
+            try:
+                found = find_ap_literals(plan, annotation, self.rule_heads)
+            except SelectError as exc:
+                errors.append(error(exc.message, exc.span or plan.span))
+                continue
+            trigger = plan.trigger
+            goal = (
+                trigger.op == "+"
+                and trigger.type == "achieve"
+                and isinstance(trigger.literal, Literal)
+            )
+            if goal:
+                key = goal_key(trigger.literal)  # type: ignore[arg-type]
+                plans_of.setdefault(key, []).append(plan)
+                if found:
+                    marked.setdefault(key, []).extend(found)
+            elif found:
+                errors.append(_non_goal_error(plan))
+        for key, plans in plans_of.items():
+            if key not in marked:
+                continue
+            goal_plans = []
+            for plan in plans:
+                found = find_ap_literals(plan, annotation, self.rule_heads)
+                if plan.subplans is not None:
+                    errors.append(error("plans with sub-plans cannot be rewritten", plan.span))
+                goal_plans.append(GoalPlan(self.index[id(plan)], plan, self._revealable(found)))
+            yield key, plans[0].trigger.literal, goal_plans
+
+    def _revealable(self, found: list[APLiteral]) -> tuple[APLiteral, ...]:
+        """The AP literals that have an AP plan; a warning for each that has none."""
+        kept = []
+        for literal in found:
+            if goal_key(literal.literal) in self.ap_plan_keys:
+                kept.append(literal)
+                continue
+            self.diagnostics.append(
+                warning(
+                    f"AP literal {_show(goal_key(literal.literal))} has no AP plan "
+                    f"(+?{literal.literal.functor}[ap] <- ...); it is used as a regular belief",
+                    literal.span,
+                )
+            )
+        return tuple(kept)
+
+    def _forward(self, key: tuple, plans: list[GoalPlan]) -> bool:
+        """Whether the goal's annotations must travel through the generated chain."""
+        for goal_plan in plans:
+            literal = goal_plan.plan.trigger.literal
+            if isinstance(literal, Literal) and (literal.annots or literal.annots_tail is not None):
+                return True
+        for plan in self.all_plans:
+            literal = plan.trigger.literal
+            if (
+                plan.trigger.type == "achieve"
+                and plan.trigger.op != "+"
+                and isinstance(literal, Literal)
+                and goal_key(literal) == key
+                and (
+                    literal.annots_tail is not None
+                    or any(_annotation_name(a) not in _FAILURE_ANNOTS for a in literal.annots)
+                    or any(_annotation_name(a) == "source" for a in literal.annots)
+                )
+            ):
+                return True
+            for node in walk_term(plan.body):
+                if (
+                    isinstance(node, BodyLiteral)
+                    and node.op in ("!", "!!")
+                    and isinstance(node.term, Literal)
+                    and goal_key(node.term) == key
+                    and (node.term.annots or node.term.annots_tail is not None)
+                ):
+                    return True
+        return False
+
+    def _refuse_outside(
+        self, owner: dict[int, tuple], shapes: dict[tuple, GoalShape], errors: list[Diagnostic]
+    ) -> None:
+        for plan in self.all_plans:
+            literal = plan.trigger.literal
+            if (
+                plan.trigger.op == "+"
+                and plan.trigger.type == "achieve"
+                and isinstance(literal, Literal)
+                and goal_key(literal) in shapes
+                and id(plan) not in owner
+            ):
+                errors.append(
+                    error(
+                        f"this plan for {_show(goal_key(literal))} is outside the rewritten part "
+                        "of the program, so it would be relevant to every generated goal",
+                        plan.span,
+                        notes=("keep all plans of an active-perception goal in the same scope",),
+                    )
+                )
+
+    # ---------------------------------------------------------------- output
+
+    def _emit(self, kept, shapes, owner, entry):
+        provenance: list[int | None] = []
+        emitted: set[tuple] = set()
+        needs: set[str] = set()
+
+        def emit(items) -> list[Item]:
+            out: list[Item] = []
+            for item in items:
+                if isinstance(item, Plan) and id(item) in owner:
+                    key = owner[id(item)]
+                    if key not in emitted:
+                        emitted.add(key)
+                        for plan, origin in shapes[key].plans:
+                            out.append(plan)
+                            provenance.append(origin)
+                    continue
+                if isinstance(item, Plan):
+                    out.append(rewrite_goal_posts(item, entry))
+                    provenance.append(self.index[id(item)])
+                elif isinstance(item, InitialGoal):
+                    out.append(rewrite_initial_goal(item, entry))
+                elif isinstance(item, DirectiveBlock):
+                    inner = emit(item.items)
+                    same = all(a is b for a, b in zip(inner, item.items))
+                    out.append(
+                        item
+                        if same and len(inner) == len(item.items)
+                        else dataclasses.replace(item, items=tuple(inner), span=None)
+                    )
+                elif isinstance(item, Directive) and item.included is not None:
+                    out.append(item)
+                    provenance.extend(self._included(item.included.items))
+                else:
+                    out.append(item)
+            return out
+
+        items = emit(kept)
+        for shape in shapes.values():
+            for plan in shape.tail:
+                items.append(plan)
+                provenance.append(None)
+            needs |= shape.needs
+        for item in common_items(frozenset(needs), self.runtime):
+            items.append(item)
+            if isinstance(item, Plan):
+                provenance.append(None)
+        return items, provenance
+
+    def _included(self, items: tuple[Item, ...]) -> list[int | None]:
+        result: list[int | None] = []
+        for item in items:
+            if isinstance(item, Plan):
+                result.append(self.index[id(item)])
+            elif isinstance(item, DirectiveBlock):
+                result.extend(self._included(item.items))
+            elif isinstance(item, Directive) and item.included is not None:
+                result.extend(self._included(item.included.items))
+        return result
+
+
+def _all_items(items) -> list[Item]:
+    """Items with directive blocks and included files flattened, in load order."""
+    out: list[Item] = []
+    for item in items:
+        if isinstance(item, DirectiveBlock):
+            out.extend(_all_items(item.items))
+        elif isinstance(item, Directive) and item.included is not None:
+            out.extend(_all_items(item.included.items))
+        else:
+            out.append(item)
+    return out
+
+
+def _annotation_name(term: object) -> str:
+    return term.functor if isinstance(term, Literal) else ""
+
+
+def _show(key: tuple) -> str:
+    negated, functor, arity = key
+    return f"{'~' if negated else ''}{functor}/{arity}"
+
+
+def _non_goal_error(plan: Plan) -> Diagnostic:
+    trigger = plan.trigger
+    kinds = {"achieve": "goal", "test": "test-goal", "belief": "belief"}
+    what = f"{trigger.op}{kinds.get(trigger.type, trigger.type)}"
+    return error(
+        f"active perception in the context of a {what} plan is not supported: only "
+        "+!goal plans are rewritten",
+        plan.span,
+        notes=(
+            "move the context into a goal, e.g. `+b <- !react.` and `+!react : c[ap(1000)] <- ...`",
+        ),
+    )
+
+
+def _annotation_error(literal: Literal) -> Diagnostic:
+    return error(
+        "this trigger annotation of an active-perception goal cannot be forwarded",
+        literal.span,
+    )

@@ -1,0 +1,86 @@
+"""The shared plans a rewrite appends: freshness check and reveal, in two runtimes.
+
+``internal-action`` (default) uses ``active_perception.isUpdated`` exactly as the
+thesis's listings 3.12 and 3.14. ``portable`` is pure AgentSpeak that stock
+Jason 3.x runs without any Java class: freshness is decided by rules over the
+``lu`` stamps and ``system.time`` / ``.time``, and an outdated copy is removed
+with ``.abolish`` before revealing. ``docs/approaches.md`` states the one
+observable difference (``.abolish`` makes a ``-b`` event when the agent has a
+plan for ``-b``).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+from apxform.syntax.ast import Item
+
+RUNTIMES = ("internal-action", "portable")
+
+_INTERNAL_ACTION = {
+    "update": """
++!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
++!update(X[ap(T)])[ap].
+""",
+    "reveal": """
++!reveal(X[ap(T)])[ap] <- ?X[ap].
+""",
+    "threaded": """
++!reveal(X[ap(T)], K, D, D)[ap] : .member(K2, D) & K2 == K.
++!reveal(X[ap(T)], K, D, [K | D])[ap] <- ?X[ap].
+""",
+}
+
+_PORTABLE = {
+    "update": """
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+""",
+    "reveal": """
++!reveal(B)[ap] <- ?B[ap].
+""",
+    "threaded": """
++!reveal(B, K, D, D)[ap] : .member(K2, D) & K2 == K.
++!reveal(B, K, D, [K | D])[ap] <- ?B[ap].
+""",
+}
+
+# A belief is updated when a copy is known and, with a lifetime T > 0, its lu stamp
+# is at most T ms old. A time-of-day stamp is the most recent past instant with that
+# time: the age is taken modulo one day, so a stamp from before midnight still works.
+_PORTABLE_RULES = """
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) &
+    Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms
+           + 86400000) mod 86400000.
+"""
+
+
+@cache
+def _parsed(text: str) -> tuple[Item, ...]:
+    from apxform.syntax.parser import parse_program
+
+    return parse_program(text, "<apxform>").items
+
+
+def common_items(needs: frozenset[str], runtime: str) -> tuple[Item, ...]:
+    """The update/reveal plans (and portable rules) the generated plans call."""
+    table = _PORTABLE if runtime == "portable" else _INTERNAL_ACTION
+    items: list[Item] = []
+    for kind in ("update", "reveal", "threaded"):
+        if kind in needs:
+            items.extend(_strip_spans(_parsed(table[kind])))
+    if runtime == "portable" and "update" in needs:
+        items.extend(_strip_spans(_parsed(_PORTABLE_RULES)))
+    return tuple(items)
+
+
+def _strip_spans(items: tuple[Item, ...]) -> tuple[Item, ...]:
+    # parsed from our own text: the spans point nowhere in the user's file, and a
+    # span-less node makes the printer emit it canonically
+    import dataclasses
+
+    return tuple(dataclasses.replace(item, span=None) for item in items)

@@ -1,0 +1,138 @@
+"""Which plans have active-perception literals (the thesis's listing 3.9).
+
+An AP literal is found wherever it sits in a context: under ``not``, inside
+``&``/``|``, inside arguments of internal actions or rules (AP-SEMANTICS.md
+section 1). With ``annotation = plans`` a plan labelled ``@name[ap(T)]`` makes
+every belief literal of its context an AP literal of lifetime ``T``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from apxform.directives.terms import conjuncts, is_ap_annotation, strip_ap, walk_term
+from apxform.syntax.ast import BinOp, Literal, Number, Plan, Span, Term, UnOp
+
+#: atoms that are never beliefs in a context
+_NOT_BELIEFS = frozenset({"true", "false"})
+
+
+class SelectError(Exception):
+    """An AP marker that cannot be understood (e.g. a non-numeric lifetime)."""
+
+    def __init__(self, message: str, span: Span | None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.span = span
+
+
+@dataclass(frozen=True, slots=True)
+class APLiteral:
+    """One AP literal of a plan context.
+
+    ``literal`` is the literal as queried: without its ``ap`` annotation.
+    ``conjunct`` is the top-level conjunct holding it (``b`` or ``not b``, already
+    without ``ap``) when the one-by-one rule may test it early, else ``None``.
+    """
+
+    literal: Literal
+    lifetime: int | float
+    conjunct: Term | None
+    span: Span | None
+
+    @property
+    def infinite(self) -> bool:
+        """``ap`` and ``ap(0)``: never outdated once known."""
+        return self.lifetime == 0
+
+
+def lifetime_of(annotation: Literal) -> int | float:
+    """The lifetime written in an ``ap``/``ap(T)`` annotation; ``ap`` means 0."""
+    if not annotation.args:
+        return 0
+    value = annotation.args[0]
+    if isinstance(value, Number) and value.value >= 0:
+        return value.value
+    if isinstance(value, UnOp) and value.op == "-":
+        raise SelectError("an AP lifetime cannot be negative", annotation.span)
+    raise SelectError(
+        "an AP lifetime must be a number of milliseconds, e.g. ap(1000)", annotation.span
+    )
+
+
+def plan_lifetime(plan: Plan) -> int | float | None:
+    """The lifetime of a plan labelled ``@name[ap(T)]``, or ``None`` when not so labelled."""
+    if plan.label is None:
+        return None
+    for annotation in plan.label.annots:
+        if is_ap_annotation(annotation):
+            return lifetime_of(annotation)  # type: ignore[arg-type]
+    return None
+
+
+def find_ap_literals(
+    plan: Plan, annotation: str = "beliefs", rule_heads: frozenset[tuple] = frozenset()
+) -> list[APLiteral]:
+    """The AP literals of ``plan``'s context, in order of appearance."""
+    if plan.context is None:
+        return []
+    testable = _testable_conjuncts(plan.context)
+    if annotation == "plans":
+        lifetime = plan_lifetime(plan)
+        if lifetime is None:
+            return []
+        return [
+            APLiteral(strip_ap(found), lifetime, testable.get(id(found)), found.span)
+            for found in _belief_literals(plan.context, rule_heads)
+        ]
+    result = []
+    for sub in walk_term(plan.context):
+        if not isinstance(sub, Literal):
+            continue
+        marks = [a for a in sub.annots if is_ap_annotation(a)]
+        if marks:
+            lifetime = lifetime_of(marks[0])  # type: ignore[arg-type]
+            result.append(APLiteral(strip_ap(sub), lifetime, testable.get(id(sub)), sub.span))
+    return result
+
+
+def _testable_conjuncts(context: Term) -> dict[int, Term]:
+    """id(literal) -> its stripped conjunct, for top-level conjuncts ``b`` / ``not b``."""
+    result: dict[int, Term] = {}
+    for conjunct in conjuncts(context):
+        if isinstance(conjunct, Literal) and not conjunct.is_internal_action:
+            result[id(conjunct)] = strip_ap(conjunct)
+        elif (
+            isinstance(conjunct, UnOp)
+            and conjunct.op == "not"
+            and isinstance(conjunct.operand, Literal)
+            and not conjunct.operand.is_internal_action
+        ):
+            result[id(conjunct.operand)] = UnOp("not", strip_ap(conjunct.operand))
+    return result
+
+
+def _belief_literals(term: Term, rule_heads: frozenset[tuple]) -> list[Literal]:
+    """Literals at formula positions (through ``&``, ``|``, ``not``) that can be beliefs."""
+    if isinstance(term, BinOp) and term.op in ("&", "|"):
+        return _belief_literals(term.left, rule_heads) + _belief_literals(term.right, rule_heads)
+    if isinstance(term, UnOp) and term.op == "not":
+        return _belief_literals(term.operand, rule_heads)
+    if (
+        isinstance(term, Literal)
+        and not term.is_internal_action
+        and term.functor not in _NOT_BELIEFS
+        and term.indicator not in rule_heads
+    ):
+        return [term]
+    return []
+
+
+def has_ap_marks(plan: Plan, annotation: str) -> bool:
+    """Whether ``plan`` needs active perception under ``annotation``."""
+    return bool(find_ap_literals(plan, annotation))
+
+
+def is_ap_plan(plan: Plan) -> bool:
+    """A plan that reveals a belief: ``+?b[ap] <- ...`` (``+?b <- ...`` counts too)."""
+    return plan.trigger.op == "+" and plan.trigger.type == "test"

@@ -1,0 +1,222 @@
+"""Small term utilities the passes share: variables, renaming, annotations.
+
+They never look at spans except to drop them (``replace`` keeps none on new nodes
+only where the node is rebuilt), so equality of rewritten trees is structural.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Iterator
+
+from apxform.syntax.ast import (
+    BinOp,
+    Body,
+    BodyLiteral,
+    For,
+    Fork,
+    If,
+    ListTerm,
+    Literal,
+    Number,
+    Plan,
+    Rule,
+    String,
+    Term,
+    Trigger,
+    UnOp,
+    Var,
+    While,
+)
+
+Node = object
+
+
+def walk_term(term: Node) -> Iterator[Node]:
+    """Every sub-term of ``term`` (itself first), descending into code terms too."""
+    yield term
+    if isinstance(term, (Literal, Var)):
+        for sub in (*getattr(term, "args", ()), *term.annots):
+            yield from walk_term(sub)
+        if term.annots_tail is not None:
+            yield from walk_term(term.annots_tail)
+    elif isinstance(term, ListTerm):
+        for sub in term.items:
+            yield from walk_term(sub)
+        if term.tail is not None:
+            yield from walk_term(term.tail)
+    elif isinstance(term, BinOp):
+        yield from walk_term(term.left)
+        yield from walk_term(term.right)
+    elif isinstance(term, UnOp):
+        yield from walk_term(term.operand)
+    elif isinstance(term, Trigger):
+        yield from walk_term(term.literal)
+    elif isinstance(term, Rule):
+        yield from walk_term(term.head)
+        yield from walk_term(term.body)
+    elif isinstance(term, Plan):
+        for part in (term.label, term.trigger, term.context, term.goal_condition, term.body):
+            if part is not None:
+                yield from walk_term(part)
+        for sub in term.subplans or ():
+            yield from walk_term(sub)
+    elif isinstance(term, Body):
+        for formula in term.formulas:
+            yield from walk_term(formula)
+    elif isinstance(term, BodyLiteral):
+        yield from walk_term(term.term)
+    elif isinstance(term, If):
+        for condition, body in term.branches:
+            yield from walk_term(condition)
+            yield from walk_term(body)
+        if term.else_body is not None:
+            yield from walk_term(term.else_body)
+    elif isinstance(term, (While, For)):
+        yield from walk_term(term.condition)
+        yield from walk_term(term.body)
+    elif isinstance(term, Fork):
+        for body in term.branches:
+            yield from walk_term(body)
+
+
+def var_names(term: Node) -> list[str]:
+    """Named (non-anonymous) variables of ``term`` in order of first appearance."""
+    seen: dict[str, None] = {}
+    for sub in walk_term(term):
+        if isinstance(sub, Var) and not sub.is_anonymous:
+            seen.setdefault(sub.name, None)
+    return list(seen)
+
+
+def map_vars(term: Term, function: Callable[[Var], Term]) -> Term:
+    """``term`` with every variable replaced by ``function(var)`` (plain data terms only)."""
+    if isinstance(term, Var):
+        replaced = function(term)
+        if isinstance(replaced, Var) and (term.annots or term.annots_tail is not None):
+            return Var(
+                replaced.name,
+                tuple(map_vars(a, function) for a in term.annots),
+                None if term.annots_tail is None else map_vars(term.annots_tail, function),
+            )
+        return replaced
+    if isinstance(term, Literal):
+        return dataclasses.replace(
+            term,
+            args=tuple(map_vars(a, function) for a in term.args),
+            annots=tuple(map_vars(a, function) for a in term.annots),
+            annots_tail=None if term.annots_tail is None else map_vars(term.annots_tail, function),
+            span=None,
+        )
+    if isinstance(term, ListTerm):
+        return ListTerm(
+            tuple(map_vars(i, function) for i in term.items),
+            None if term.tail is None else map_vars(term.tail, function),
+        )
+    if isinstance(term, BinOp):
+        return BinOp(term.op, map_vars(term.left, function), map_vars(term.right, function))
+    if isinstance(term, UnOp):
+        return UnOp(term.op, map_vars(term.operand, function))
+    return term
+
+
+def rename_vars(term: Term, mapping: dict[str, Term]) -> Term:
+    """``term`` with the variables named in ``mapping`` replaced."""
+    return map_vars(term, lambda v: mapping.get(v.name, v) if not v.is_anonymous else v)
+
+
+def is_ap_annotation(term: Term) -> bool:
+    """``ap`` or ``ap(T)``."""
+    return (
+        isinstance(term, Literal)
+        and term.functor == "ap"
+        and term.arity <= 1
+        and (not term.negated)
+    )
+
+
+def strip_ap(term: Term) -> Term:
+    """``term`` with every ``ap``/``ap(T)`` annotation removed, at any depth."""
+    if isinstance(term, Literal):
+        annots = tuple(strip_ap(a) for a in term.annots if not is_ap_annotation(a))
+        args = tuple(strip_ap(a) for a in term.args)
+        if annots == term.annots and args == term.args:
+            return term
+        return dataclasses.replace(term, args=args, annots=annots, span=None)
+    if isinstance(term, BinOp):
+        left, right = strip_ap(term.left), strip_ap(term.right)
+        if left is term.left and right is term.right:
+            return term
+        return BinOp(term.op, left, right)
+    if isinstance(term, UnOp):
+        operand = strip_ap(term.operand)
+        return term if operand is term.operand else UnOp(term.op, operand)
+    if isinstance(term, ListTerm):
+        items = tuple(strip_ap(i) for i in term.items)
+        tail = None if term.tail is None else strip_ap(term.tail)
+        if items == term.items and tail == term.tail:
+            return term
+        return ListTerm(items, tail)
+    return term
+
+
+def with_annots(literal: Literal, *annots: Term) -> Literal:
+    """``literal`` with ``annots`` put first (kept out if already present)."""
+    extra = tuple(a for a in annots if a not in literal.annots)
+    return dataclasses.replace(literal, annots=extra + literal.annots, span=None)
+
+
+def lit(functor: str, *args: Term, annots: tuple[Term, ...] = ()) -> Literal:
+    """A literal built from Python values: ``str`` becomes an atom, numbers ``Number``."""
+    return Literal(functor, tuple(_term(a) for a in args), annots)
+
+
+def _term(value: object) -> Term:
+    if isinstance(value, str):
+        return Literal(value)
+    if isinstance(value, bool):
+        raise TypeError("no booleans in AgentSpeak terms")
+    if isinstance(value, (int, float)):
+        return Number(value)
+    return value  # type: ignore[return-value]
+
+
+def string(value: str) -> String:
+    """A string term."""
+    return String(value)
+
+
+def conj(*terms: Term) -> Term | None:
+    """``t1 & t2 & ...`` (left-nested like the parser), ``None`` for no terms."""
+    result: Term | None = None
+    for term in terms:
+        result = term if result is None else BinOp("&", result, term)
+    return result
+
+
+def conjuncts(term: Term | None) -> list[Term]:
+    """The top-level ``&`` factors of a context."""
+    if term is None:
+        return []
+    if isinstance(term, BinOp) and term.op == "&":
+        return conjuncts(term.left) + conjuncts(term.right)
+    return [term]
+
+
+class FreshNames:
+    """Variable names unused in a plan: ``V1, V2, ...`` style with a chosen stem."""
+
+    def __init__(self, taken: set[str]) -> None:
+        self.taken = set(taken)
+
+    def new(self, stem: str) -> str:
+        """A name ``stem``, ``stem1``, ``stem2``... not yet taken; it becomes taken."""
+        candidates = [stem] if stem[:1].isupper() and stem not in self.taken else []
+        n = 1
+        while not candidates:
+            name = f"{stem}{n}"
+            if name not in self.taken:
+                candidates.append(name)
+            n += 1
+        self.taken.add(candidates[0])
+        return candidates[0]
