@@ -54,6 +54,8 @@ _FAILURE_ANNOTS = frozenset(
     {"error", "error_msg", "code", "code_src", "code_line", "env_failure_reason", "source"}
 )
 _LABEL = "l_"
+#: directive blocks that delimit what is rewritten: ours, and the Java library's name
+_BLOCKS = ("ap", "apply_ap")
 
 
 @dataclass(frozen=True, slots=True)
@@ -193,7 +195,7 @@ class _Rewrite:
     def _scopes(self) -> tuple[list[_Scope], list[Item]]:
         """The scopes to rewrite, and the top-level items with ap blocks flattened."""
         items = self.program.items
-        blocks = [i for i in items if isinstance(i, DirectiveBlock) and i.name == "ap"]
+        blocks = [i for i in items if isinstance(i, DirectiveBlock) and i.name in _BLOCKS]
         applies = [i for i in items if isinstance(i, Directive) and i.name == "apply_ap"]
         if len(applies) > 1:
             raise DiagnosticError(
@@ -213,14 +215,15 @@ class _Rewrite:
             scopes = []
             kept: list[Item] = []
             for item in items:
-                if isinstance(item, DirectiveBlock) and item.name == "ap":
+                if isinstance(item, DirectiveBlock) and item.name in _BLOCKS:
                     options = self._block_options(item)
                     scopes.append(_Scope(options, list(item.items), item.span))
                     kept.extend(item.items)
                 else:
                     kept.append(item)
             return scopes, kept
-        options = self._need_options(None, "this program")
+        start = Span(self.program.file, 0, 0, 1, 1, 1, 1)
+        options = self._need_options(start, "this program")
         return [_Scope(options, list(items), None)], list(items)
 
     def _need_options(self, span: Span | None, what: str) -> Options:

@@ -1,0 +1,404 @@
+"""``apxform [transform]``: rewrite agent programs for active perception.
+
+Argument handling only: parsing, the rewrite and printing live in
+``apxform.syntax`` and ``apxform.directives`` and are imported when the
+command runs, so ``apxform --help`` starts fast.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import click
+
+EXAMPLES = """\b
+Examples:
+  apxform --approach 3 agent.asl > out.asl      rewrite one file to stdout
+  apxform --approach 5 -o out.asl agent.asl      write to a file
+  apxform --approach 2 --out-dir build src/*.asl several files
+  apxform --mode individual --context one-by-one --expiry time --order lifetime agent.asl
+  cat agent.asl | apxform --approach 1 -        read stdin
+  apxform --mas2j project.mas2j --out-dir build  every agent of a project
+  apxform --approach 3 --check --out-dir build src/*.asl   CI: exit 1 if build/ is stale
+  apxform --approach 3 --diff -o out.asl agent.asl         show what would change
+
+\b
+Exit status: 0 ok, 1 --check/--diff found changes, 2 usage or input error.
+"""
+
+CHOICES = {
+    "annotation": ("beliefs", "plans"),
+    "mode": ("grouped", "individual"),
+    "context": ("all", "one-by-one"),
+    "expiry": ("time", "relevant-plans", "end-of-context"),
+    "order": ("natural", "lifetime"),
+}
+_MAS2J_DIRECTIVE = re.compile(r"active_perception\.Directive(\d+)$")
+_APPLY_AP_ENTRY = re.compile(r"\bapply_ap\s*=\s*[\w.$]+\s*;\s*")
+
+
+class UsageProblem(Exception):
+    """A mistake in the command line or input that ends the run with status 2."""
+
+
+@dataclass(frozen=True, slots=True)
+class Job:
+    """One input and where its output goes (``None``: stdout)."""
+
+    source: str  # path, or "-" for stdin
+    destination: str | None
+
+
+@dataclass(frozen=True, slots=True)
+class Output:
+    job: Job
+    text: str
+
+
+def _option(name: str) -> click.Option:
+    return click.option(
+        f"--{name}",
+        type=click.Choice(CHOICES[name]),
+        default=None,
+        help=f"{name} option (overrides the approach's value)",
+    )
+
+
+@click.command(
+    "transform",
+    epilog=EXAMPLES,
+    context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
+)
+@click.argument("files", nargs=-1, type=click.Path(dir_okay=False, allow_dash=True))
+@click.option("--approach", "-a", type=click.IntRange(1, 5), help="approach 1-5 (thesis Table 3.1)")
+@_option("annotation")
+@_option("mode")
+@_option("context")
+@_option("expiry")
+@_option("order")
+@click.option(
+    "--runtime",
+    type=click.Choice(("internal-action", "portable")),
+    default="internal-action",
+    show_default=True,
+    help="freshness check: active_perception.isUpdated, or pure AgentSpeak for stock Jason",
+)
+@click.option(
+    "-o", "--output", type=click.Path(dir_okay=False, allow_dash=True), help="output file"
+)
+@click.option("--out-dir", type=click.Path(file_okay=False), help="write each output here")
+@click.option("--in-place", is_flag=True, help="rewrite the files themselves (atomically)")
+@click.option("--check", is_flag=True, help="write nothing; exit 1 if an output would change")
+@click.option("--diff", "show_diff", is_flag=True, help="write nothing; print a unified diff")
+@click.option("--mas2j", type=click.Path(dir_okay=False, exists=False), help="a Jason project")
+@click.option(
+    "-I",
+    "--include-path",
+    "include_paths",
+    multiple=True,
+    type=click.Path(file_okay=False),
+    help="where { include(...) } files are looked for (repeatable)",
+)
+@click.option("-q", "--quiet", is_flag=True, help="do not print warnings")
+def transform(
+    files: tuple[str, ...],
+    approach: int | None,
+    annotation: str | None,
+    mode: str | None,
+    context: str | None,
+    expiry: str | None,
+    order: str | None,
+    runtime: str,
+    output: str | None,
+    out_dir: str | None,
+    in_place: bool,
+    check: bool,
+    show_diff: bool,
+    mas2j: str | None,
+    include_paths: tuple[str, ...],
+    quiet: bool,
+) -> None:
+    """Rewrite Jason agent programs so a stock reasoning cycle performs active perception.
+
+    FILES are AgentSpeak sources ('-' reads stdin). The approach comes from --approach
+    and the option flags, else from the program's { begin ap(N) } blocks or the
+    .mas2j directive `apply_ap = active_perception.DirectiveN;`.
+    """
+    flags = {
+        "annotation": annotation,
+        "mode": mode,
+        "context": context,
+        "expiry": expiry,
+        "order": order,
+    }
+    try:
+        status = run(
+            files,
+            approach,
+            flags,
+            runtime,
+            output,
+            out_dir,
+            in_place,
+            check,
+            show_diff,
+            mas2j,
+            include_paths,
+            quiet,
+        )
+    except UsageProblem as exc:
+        click.echo(f"apxform: error: {exc}", err=True)
+        sys.exit(2)
+    sys.exit(status)
+
+
+def run(
+    files: tuple[str, ...],
+    approach: int | None,
+    flags: dict[str, str | None],
+    runtime: str,
+    output: str | None,
+    out_dir: str | None,
+    in_place: bool,
+    check: bool,
+    show_diff: bool,
+    mas2j: str | None,
+    include_paths: tuple[str, ...],
+    quiet: bool,
+) -> int:
+    """The command's work; returns the exit status."""
+    from apxform.syntax.errors import DiagnosticError
+
+    sources: dict[str, str] = {}
+    try:
+        options = _options(approach, flags)
+        extra_outputs: list[Output] = []
+        if mas2j is not None:
+            if files:
+                raise UsageProblem("give either --mas2j or FILES, not both")
+            jobs, project_options, extra_outputs = _mas2j_jobs(mas2j, out_dir, in_place, sources)
+            if options is None:
+                options = project_options
+        else:
+            jobs = _jobs(files, output, out_dir, in_place, check or show_diff)
+        outputs = [
+            _rewrite_one(job, options, runtime, include_paths, sources, quiet) for job in jobs
+        ]
+        outputs.extend(extra_outputs)
+    except DiagnosticError as exc:
+        _report(exc.diagnostics, sources)
+        return 2
+    if check or show_diff:
+        return _compare(outputs, show_diff)
+    _write(outputs)
+    return 0
+
+
+def _options(approach: int | None, flags: dict[str, str | None]):
+    from apxform.directives.options import InvalidOptions, Options
+
+    given = {k: v for k, v in flags.items() if v is not None}
+    if approach is None and not given:
+        return None
+    base = Options.preset(approach) if approach is not None else Options()
+    try:
+        return Options(**{**_fields(base), **given}).validate()
+    except InvalidOptions as exc:
+        raise UsageProblem(f"invalid options: {exc}") from None
+
+
+def _fields(options: object) -> dict[str, str]:
+    return {name: getattr(options, name) for name in CHOICES}
+
+
+def _jobs(
+    files: tuple[str, ...], output: str | None, out_dir: str | None, in_place: bool, comparing: bool
+) -> list[Job]:
+    if not files:
+        raise UsageProblem("no input files (use '-' for stdin); see apxform --help")
+    chosen = [
+        name
+        for name, on in (("-o", output), ("--out-dir", out_dir), ("--in-place", in_place))
+        if on
+    ]
+    if len(chosen) > 1:
+        raise UsageProblem(f"{' and '.join(chosen)} cannot be used together")
+    if output is not None and len(files) > 1:
+        raise UsageProblem("-o takes one input; use --out-dir for several")
+    if len(files) > 1 and not (out_dir or in_place or comparing):
+        raise UsageProblem("several inputs need --out-dir, --in-place, --check or --diff")
+    if in_place and "-" in files:
+        raise UsageProblem("--in-place cannot rewrite stdin")
+    names = [os.path.basename(f) for f in files if f != "-"]
+    if out_dir is not None and len(set(names)) != len(names):
+        raise UsageProblem("two inputs have the same file name; --out-dir would overwrite one")
+    jobs = []
+    for name in files:
+        if output is not None:
+            destination: str | None = None if output == "-" else output
+        elif out_dir is not None:
+            destination = None if name == "-" else os.path.join(out_dir, os.path.basename(name))
+        elif in_place or (comparing and name != "-"):
+            destination = name
+        else:
+            destination = None
+        jobs.append(Job(name, destination))
+    return jobs
+
+
+def _rewrite_one(job: Job, options, runtime: str, include_paths, sources, quiet: bool) -> Output:
+    from apxform.directives import rewrite
+    from apxform.syntax.includes import read_source, resolve_includes
+    from apxform.syntax.parser import parse_program
+    from apxform.syntax.printer import print_program
+
+    if job.source == "-":
+        text, file = sys.stdin.read(), "<stdin>"
+    else:
+        file = job.source
+        text = read_source(file)
+    sources[file] = text
+    program = parse_program(text, file)
+    program = resolve_includes(
+        program, include_paths, () if file == "<stdin>" else (os.path.realpath(file),)
+    )
+    _collect_sources(program, sources)
+    result = rewrite(program, options, runtime)
+    if not quiet:
+        _report(result.diagnostics, sources)
+    return Output(job, print_program(result.program))
+
+
+def _collect_sources(program, sources: dict[str, str]) -> None:
+    from apxform.syntax.ast import Directive, DirectiveBlock
+
+    def walk(items: tuple) -> None:
+        for item in items:
+            if isinstance(item, DirectiveBlock):
+                walk(item.items)
+            elif isinstance(item, Directive) and item.included is not None:
+                if item.included.source is not None:
+                    sources[item.included.file] = item.included.source
+                walk(item.included.items)
+
+    walk(program.items)
+
+
+def _mas2j_jobs(mas2j: str, out_dir: str | None, in_place: bool, sources: dict[str, str]):
+    """One job per agent source of the project, the approach of its directive, the new .mas2j."""
+    from apxform.directives.options import Options
+    from apxform.syntax.includes import read_source
+    from apxform.syntax.mas2j import parse_mas2j
+
+    if out_dir is None and not in_place:
+        raise UsageProblem("--mas2j needs --out-dir (or --in-place)")
+    text = read_source(mas2j)
+    sources[mas2j] = text
+    project = parse_mas2j(text, mas2j)
+    options = None
+    directive = project.directives.get("apply_ap")
+    if directive is not None:
+        match = _MAS2J_DIRECTIVE.search(directive)
+        if match is None or not 1 <= int(match.group(1)) <= 5:
+            raise UsageProblem(
+                f"{mas2j}: apply_ap = {directive} is not active_perception.Directive1..5"
+            )
+        options = Options.preset(int(match.group(1)))
+    base = Path(mas2j).parent
+    jobs: list[Job] = []
+    seen: set[str] = set()
+    for agent in project.agents:
+        source = _agent_source(base, project.asl_source_path, agent.source)
+        if source in seen:
+            continue
+        seen.add(source)
+        relative = os.path.relpath(source, base)
+        if out_dir is not None:
+            if relative.startswith(".."):
+                relative = os.path.basename(source)
+            jobs.append(Job(source, os.path.join(out_dir, relative)))
+        else:
+            jobs.append(Job(source, source))
+    extra: list[Output] = []
+    if out_dir is not None:
+        project_text = _APPLY_AP_ENTRY.sub("", text)
+        extra.append(
+            Output(Job(mas2j, os.path.join(out_dir, os.path.basename(mas2j))), project_text)
+        )
+    return jobs, options, extra
+
+
+def _agent_source(base: Path, search: list[str], source: str) -> str:
+    candidates = [base / source] + [base / p / source for p in search]
+    for candidate in candidates:
+        if candidate.is_file():
+            return os.path.normpath(candidate)
+    return os.path.normpath(candidates[0])
+
+
+def _report(diagnostics, sources: dict[str, str]) -> None:
+    from apxform.syntax.errors import render
+
+    for diagnostic in diagnostics:
+        file = diagnostic.span.file if diagnostic.span is not None else None
+        click.echo(render(diagnostic, sources.get(file)), err=True)
+
+
+def _on_disk(path: str | None) -> str | None:
+    if path is None:
+        return None
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except OSError:
+        return None
+
+
+def _compare(outputs: list[Output], show_diff: bool) -> int:
+    changed = 0
+    for out in outputs:
+        current = _on_disk(out.job.destination)
+        if current == out.text:
+            continue
+        changed += 1
+        name = out.job.destination or out.job.source
+        if show_diff:
+            diff = difflib.unified_diff(
+                (current or "").splitlines(keepends=True),
+                out.text.splitlines(keepends=True),
+                fromfile=name,
+                tofile=f"{name} (apxform)",
+            )
+            click.echo("".join(diff), nl=False)
+        else:
+            click.echo(f"would rewrite {name}", err=True)
+    return 1 if changed else 0
+
+
+def _write(outputs: list[Output]) -> None:
+    """Write every output; each file atomically (temp file in the same folder, then rename)."""
+    for out in outputs:
+        if out.job.destination is None:
+            click.echo(out.text, nl=False)
+            continue
+        destination = Path(out.job.destination)
+        temp: str | None = None
+        try:
+            destination.parent.mkdir(parents=True, exist_ok=True)
+            handle, temp = tempfile.mkstemp(
+                dir=destination.parent, prefix=f".{destination.name}.", suffix=".tmp"
+            )
+            with os.fdopen(handle, "w", encoding="utf-8") as stream:
+                stream.write(out.text)
+            if destination.exists():
+                os.chmod(temp, destination.stat().st_mode & 0o7777)
+            os.replace(temp, destination)
+        except OSError as exc:
+            if temp is not None and os.path.exists(temp):
+                os.unlink(temp)
+            raise UsageProblem(f"cannot write {destination}: {exc.strerror}") from None
