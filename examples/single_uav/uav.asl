@@ -1,0 +1,58 @@
+// Single-UAV mission (thesis section 5.1.2): take off, fly to a waypoint,
+// return home, land. Actions and percepts are those of the default manifest
+// apxform/mavlink/manifests/arducopter.ini.
+
+waypoint(-27.603683, -48.518052).   // the thesis's waypoint, about 110 m from home
+cruise_altitude(20).                // metres above home
+
+// The bridge perceives state(Mode, Connected, Armed) once the first heartbeat arrives.
+connected :- state(_, true, _).
+close_to(Lat, Lon) :- global_pos(X, Y) & math.abs(X - Lat) < 0.00001 & math.abs(Y - Lon) < 0.00001.
+
+!mission.
+
++!mission : connected & home_pos(_, _) <-
+    .print("connected, home known: starting the mission");
+    !take_off;
+    !fly_to_waypoint;
+    !return_home;
+    !land.
++!mission <- .wait(200); !mission.
+
++!take_off : cruise_altitude(Alt) <-
+    set_mode("GUIDED");
+    .print("mode GUIDED");
+    arm_motors(true);
+    .print("motors armed");
+    takeoff(Alt);
+    .print("taking off to ", Alt, " m");
+    !reach_altitude(Alt).
+
++!reach_altitude(Alt) : altitude(A) & A >= Alt * 0.95 <- .print("reached ", Alt, " m").
++!reach_altitude(Alt) <- .wait(500); !reach_altitude(Alt).
+
++!fly_to_waypoint : waypoint(Lat, Lon) & cruise_altitude(Alt) <-
+    .print("flying to the waypoint ", Lat, ", ", Lon);
+    setpoint(Lat, Lon, Alt);
+    !arrive(Lat, Lon);
+    .print("waypoint reached").
+
++!return_home : home_pos(Lat, Lon) & cruise_altitude(Alt) <-
+    .print("returning home");
+    setpoint(Lat, Lon, Alt);
+    !arrive(Lat, Lon);
+    .print("over home").
+
++!arrive(Lat, Lon) : close_to(Lat, Lon).
++!arrive(Lat, Lon) <- .wait(500); !arrive(Lat, Lon).
+
++!land <-
+    land;
+    .print("landing");
+    !touch_down;
+    .print("landed and disarmed: mission complete").
+
++!touch_down : landed(true) & state(_, _, false).
++!touch_down <- .wait(500); !touch_down.
+
+-!mission[error(Kind)] <- .print("mission failed: ", Kind).
