@@ -95,6 +95,22 @@ class _Reveal:
     plan: int  # position of the plan among the goal's plans
 
 
+@dataclass(frozen=True, slots=True)
+class _Instance:
+    """A user plan seen from the generated plans.
+
+    ``mapping`` renames its variables (to the entry variables for a general
+    trigger, apart from them otherwise), ``bound`` is what relevance binds,
+    ``guard`` the relevance formula of a non-general trigger and ``trigger``
+    that trigger literal renamed (both ``None`` for a general trigger).
+    """
+
+    mapping: dict[str, Term]
+    bound: set[str]
+    guard: Term | None
+    trigger: Literal | None
+
+
 def entry_annotations(options: Options) -> tuple[Literal, ...]:
     """The annotations a goal is posted with: ``[ap]`` or ``[ap, l_1]``."""
     return (AP,) if options.mode == "grouped" else (AP, label_atom(1))
@@ -136,6 +152,7 @@ class GoalBuilder:
         self.entry = self._entry_vars()
         self.tail = Var(self.fresh.new("Annots")) if forward else None
         self.kind = reveal_kind(options)
+        self._instances: dict[int, _Instance] = {}
 
     # ---------------------------------------------------------------- naming
 
@@ -168,8 +185,13 @@ class GoalBuilder:
 
     # ---------------------------------------------------------------- per plan
 
-    def _instantiation(self, goal_plan: GoalPlan) -> tuple[dict[str, Term], set[str], Term | None]:
-        """(renaming of the plan's variables, variables bound by relevance, relevance guard)."""
+    def _instantiation(self, goal_plan: GoalPlan) -> _Instance:
+        """How the plan's variables appear in generated plans (computed once per plan)."""
+        if goal_plan.index not in self._instances:
+            self._instances[goal_plan.index] = self._instantiate(goal_plan)
+        return self._instances[goal_plan.index]
+
+    def _instantiate(self, goal_plan: GoalPlan) -> _Instance:
         trigger = goal_plan.plan.trigger.literal
         assert isinstance(trigger, Literal)
         general = _general_args(trigger) and not trigger.annots
@@ -179,7 +201,7 @@ class GoalBuilder:
                 for i, a in enumerate(trigger.args)
                 if isinstance(a, Var) and not a.is_anonymous
             }
-            return mapping, {v.name for v in self.entry}, None
+            return _Instance(mapping, {v.name for v in self.entry}, None, None)
         reserved = {v.name for v in self.entry} | ({self.tail.name} if self.tail else set())
         mapping = {
             name: Var(self.fresh.new(name))
@@ -197,10 +219,11 @@ class GoalBuilder:
             guards.append(Literal(".member", (annotation, self.tail)))
         bound = set(var_names(renamed)) | {v.name for v in self.entry}
         guard = guards[0] if len(guards) == 1 else _conj(guards)
-        return mapping, bound, guard
+        return _Instance(mapping, bound, guard, renamed)
 
     def _reveals(self, number: int, goal_plan: GoalPlan) -> list[_Reveal]:
-        mapping, bound, guard = self._instantiation(goal_plan)
+        instance = self._instantiation(goal_plan)
+        mapping, bound, guard = instance.mapping, instance.bound, instance.guard
         literals = list(goal_plan.ap)
         if self.options.order == "lifetime":
             literals.sort(key=_lifetime_rank)
@@ -373,16 +396,35 @@ class GoalBuilder:
                     done = Var(self.fresh.new("Revealed"))
                     trigger_annots = (AP, label, Literal("rv", (done,)))
 
-            def post(final: Term | None, label: Literal = label) -> BodyFormula:
+            instance = self._instantiation(goal_plan)
+            # threaded reveals cannot sit in a relevance ``for`` (its bindings do not
+            # survive it), so such a plan is entered by its own trigger, with a fallback
+            by_trigger = threaded and bool(reveals) and instance.trigger is not None
+            args = instance.trigger.args if by_trigger else None
+            own = instance.trigger.annots if by_trigger else ()
+
+            def post(
+                final: Term | None,
+                label: Literal = label,
+                args: tuple[Term, ...] | None = args,
+                own: tuple[Term, ...] = own,
+            ) -> BodyFormula:
                 annots: tuple[Term, ...] = (RP, label)
                 if final is not None:
                     annots += (Literal("rv", (final,)),)
-                return self._post(self.goal(annots, self.tail))
+                return self._post(self.goal(annots + own, self.tail, args))
 
-            body = self._guarded(reveals, self._sequence(reveals, post, done))
-            steps.append(
-                Plan(self._trigger(self.goal(trigger_annots, self.tail)), body=Body(tuple(body)))
-            )
+            if by_trigger:
+                body = self._sequence(reveals, post, done)
+                trigger = self.goal(trigger_annots + own, self.tail, args)
+                steps.append(Plan(self._trigger(trigger), body=Body(tuple(body))))
+                fallback = self._sequence([], lambda final: post(final, args=None, own=()), done)
+                trigger = self.goal(trigger_annots, self.tail)
+                steps.append(Plan(self._trigger(trigger), body=Body(tuple(fallback))))
+            else:
+                body = self._guarded(reveals, self._sequence(reveals, post, done))
+                trigger = self.goal(trigger_annots, self.tail)
+                steps.append(Plan(self._trigger(trigger), body=Body(tuple(body))))
             users.append((self._user_plan(goal_plan, (RP, label)), goal_plan.index))
             if number < count:
                 chain_annots: tuple[Term, ...] = (RP, label)
