@@ -277,12 +277,14 @@ class _Link:
         self.last_rx = self.now()
         if not self.connected:
             self.link_up()
+        if kind == "STATUSTEXT":
+            self.status_texts.append((self.rx_count, msg.text))
+            del self.status_texts[:-8]
+        if source != self.target:
+            return  # another component of the vehicle (a camera, a gimbal): alive, not the autopilot
         self.last_message[kind] = msg
         if kind == "COMMAND_ACK":
             self.handle_ack(msg)
-        elif kind == "STATUSTEXT":
-            self.status_texts.append((self.rx_count, msg.text))
-            del self.status_texts[:-8]
         self.make_percepts(kind, msg)
 
     def handle_ack(self, msg: mavlink.MAVLink_message) -> None:

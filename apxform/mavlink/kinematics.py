@@ -221,10 +221,10 @@ class Copter:
     prearm_failure: str | None = None
     status_texts: list[tuple[int, str]] = field(default_factory=list)
     outputs: list[ServoEvent] = field(default_factory=list)
-    _target: tuple[float, float, float] | None = None
-    _rtl_phase: str = ""
-    _speed_factor: float = 1.0
-    _rng: random.Random = field(init=False)
+    _target: tuple[float, float, float] | None = field(default=None, init=False, repr=False)
+    _rtl_phase: str = field(default="", init=False, repr=False)
+    _speed_factor: float = field(default=1.0, init=False, repr=False)
+    _rng: random.Random = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         self._rng = random.Random(self.seed)

@@ -26,6 +26,8 @@ from pymavlink.dialects.v20 import ardupilotmega as mavlink
 from apxform.mavlink.kinematics import Copter, CopterMode, Result
 
 HEARTBEAT_INTERVAL_S = 1.0
+RESEND_MEMORY_S = 5.0
+"""How long a command's answer is kept for resends of it (longer than any ACK timeout)."""
 UDP_MAX = 65535
 
 # Message ids the vehicle can stream on request, and how it builds each one.
@@ -79,7 +81,7 @@ class SimVehicle:
         self._clock_origin_ms: float | None = None
         self._intervals: dict[int, float] = {mavlink.MAVLINK_MSG_ID_HEARTBEAT: HEARTBEAT_INTERVAL_S}
         self._due: dict[int, float] = {mavlink.MAVLINK_MSG_ID_HEARTBEAT: 0.0}
-        self._answered: dict[int, tuple[tuple[float, ...], Result]] = {}
+        self._answered: dict[int, tuple[tuple[float, ...], float, Result]] = {}
 
     @property
     def address(self) -> tuple[str, int]:
@@ -166,12 +168,18 @@ class SimVehicle:
 
     def _command(self, command: int, confirmation: int, params: tuple[float, ...]) -> None:
         previous = self._answered.get(command)
-        if confirmation > 0 and previous is not None and previous[0] == params:
+        now = self.copter.time_s
+        if (
+            confirmation > 0
+            and previous is not None
+            and previous[0] == params
+            and now - previous[1] <= RESEND_MEMORY_S
+        ):
             # A resend whose first copy arrived: answer again without acting twice.
-            result = previous[1]
+            result = previous[2]
         else:
             result = self._execute(command, params)
-            self._answered[command] = (params, result)
+            self._answered[command] = (params, now, result)
         self._send_status_texts()
         if not self._lost(self.faults.ack_loss):
             self._send(self._mav.command_ack_encode(command, result, 0, 0, 255, 0))
