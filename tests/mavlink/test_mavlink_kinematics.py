@@ -176,3 +176,30 @@ def test_battery_drains_only_while_armed() -> None:
     copter.arm()
     copter.step(10.0)
     assert math.isclose(copter.battery_pct, 90.0)
+
+
+legs = st.lists(
+    st.tuples(st.floats(-300, 300), st.floats(-300, 300), st.floats(-60, -1), st.floats(0.01, 20)),
+    min_size=1,
+    max_size=6,
+)
+
+
+@given(legs, st.floats(0.0, 0.5), st.integers(0, 10))
+def test_speed_limits_hold_on_any_flight(
+    plan: list[tuple[float, ...]], jitter: float, seed: int
+) -> None:
+    limits = Limits()
+    copter = flying_copter(speed_jitter=jitter, seed=seed)
+    top = 1.0 + jitter + 1e-9
+    for north, east, down, seconds in plan:
+        copter.goto_local(north, east, down)
+        for _ in range(int(seconds / 0.5) + 1):
+            before = (copter.north, copter.east, copter.down)
+            copter.step(0.5)
+            horizontal = math.hypot(copter.north - before[0], copter.east - before[1])
+            vertical = copter.down - before[2]
+            assert horizontal <= limits.horizontal_speed * top * 0.5 + 1e-6
+            assert -limits.climb_speed * top * 0.5 - 1e-6 <= vertical
+            assert vertical <= limits.descent_speed * top * 0.5 + 1e-6
+    assert copter.armed and copter.altitude > 0.0
