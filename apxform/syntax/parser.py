@@ -251,7 +251,8 @@ class _Builder:
                 else_body = x
             else:
                 branches.append(x)
-        return If(tuple(branches), else_body, span=self._span(c[0], c[-1]))
+        last = else_body if else_body is not None else branches[-1][1]
+        return If(tuple(branches), else_body, span=self._span(c[0], last))
 
     def elif_(self, c: list) -> tuple:
         return (c[2], c[4])

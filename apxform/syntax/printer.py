@@ -105,7 +105,7 @@ def _annots(annots: tuple, tail: object) -> str:
 
 
 def _list_text(items: tuple, tail: object) -> str:
-    text = ",".join(_expr(x, _AND) for x in items)
+    text = ", ".join(_expr(x, _AND) for x in items)
     if tail is not None:
         text += "|" + _expr(tail, _AND)
     return f"[{text}]"
@@ -123,7 +123,7 @@ def _literal(t: Literal) -> str:
         prefix += "~"
     text = prefix + _functor(t.functor, t.quoted)
     if t.args:
-        text += "(" + ",".join(_expr(a, _OR) for a in t.args) + ")"
+        text += "(" + ", ".join(_expr(a, _OR) for a in t.args) + ")"
     return text + _annots(t.annots, t.annots_tail)
 
 
@@ -243,7 +243,7 @@ def _formula(f: object) -> str:
 
 
 def _branch(b: Body) -> str:
-    if len(b.formulas) == 1 and type(b.formulas[0]) not in (Fork, Body):
+    if len(b.formulas) == 1 and type(b.formulas[0]) is BodyLiteral:
         return _formula(b.formulas[0])
     return "(" + _body(b) + ")"
 
@@ -314,7 +314,7 @@ def print_item(item: object) -> str:
 def _directive_head(name: str, args: tuple) -> str:
     text = _functor(name, False)
     if args:
-        text += "(" + ",".join(_expr(a, _OR) for a in args) + ")"
+        text += "(" + ", ".join(_expr(a, _OR) for a in args) + ")"
     return text
 
 

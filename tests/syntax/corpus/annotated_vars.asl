@@ -1,0 +1,2 @@
++!g(X[ap(T)]) : X[a] <- .print(T).
++!h[source(A)|R] <- ?b(1)[x | Rest].

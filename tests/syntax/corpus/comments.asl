@@ -1,0 +1,4 @@
+// line comment
+/* block
+   comment */ b(1). // after
++!g <- /* inside */ a.

@@ -1,0 +1,3 @@
+a.b.
+x :- a.b.c.
++!g <- .print(a.b); lib.x.y(1).

@@ -1,0 +1,2 @@
++!g : c <: done <- a.
++!k <: false <- b { +e <- f. +!s <- t. }.

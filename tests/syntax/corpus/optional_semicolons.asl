@@ -1,0 +1,1 @@
++!g <- if (a) { b } c; while (d) { e; } for (f) { g };.

@@ -1,0 +1,2 @@
+grand(X, Z) :- parent(X, Y) & parent(Y, Z).
+ok :- not bad | forced.
