@@ -35,6 +35,7 @@ from apxform.directives.shapes import (
 )
 from apxform.directives.terms import walk_term
 from apxform.syntax.ast import (
+    Body,
     BodyLiteral,
     Directive,
     DirectiveBlock,
@@ -46,6 +47,8 @@ from apxform.syntax.ast import (
     Program,
     Rule,
     Span,
+    Trigger,
+    Var,
 )
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error, warning
 
@@ -65,6 +68,32 @@ class RewriteResult:
     program: Program
     diagnostics: list[Diagnostic] = field(default_factory=list)
     provenance: tuple[int | None, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class _Goal:
+    """An AP goal: its plans as goal plans, the input plans they come from, and for a
+    belief event the plan that turns the event into the goal."""
+
+    key: tuple
+    literal: Literal
+    plans: list[GoalPlan]
+    originals: list[Plan]
+    dispatcher: Plan | None
+
+
+def _group_key(plan: Plan) -> tuple | None:
+    """Plans deliberated together: ``+!g`` plans by goal, belief plans by event; else None."""
+    trigger = plan.trigger
+    literal = trigger.literal
+    if not isinstance(literal, Literal):
+        return None
+    if trigger.type == "achieve" and trigger.op == "+":
+        return goal_key(literal)
+    if trigger.type == "belief" and trigger.op in ("+", "-"):
+        negated, functor, arity = goal_key(literal)
+        return ("belief", trigger.op, negated, functor, arity)
+    return None
 
 
 @dataclass(slots=True)
@@ -116,6 +145,11 @@ class _Rewrite:
         self.rule_heads = frozenset(
             r.head.indicator for r in _all_items(program.items) if isinstance(r, Rule)
         )
+        self.goal_names = {
+            goal_key(p.trigger.literal)
+            for p in self.all_plans
+            if isinstance(p.trigger.literal, Literal)
+        }
         self.ap_plan_keys = {
             goal_key(p.trigger.literal)
             for p in self.all_plans
@@ -139,10 +173,12 @@ class _Rewrite:
         scopes, kept = self._scopes()
         shapes: dict[tuple, GoalShape] = {}
         entry: EntryAnnots = {}
-        owner: dict[tuple, tuple] = {}
+        owner: dict[int, tuple] = {}
+        groups: set[tuple | None] = set()
         errors: list[Diagnostic] = []
         for scope in scopes:
-            for key, literal, plans in self._goals(scope, errors):
+            for goal in self._goals(scope, errors):
+                key, literal, plans = goal.key, goal.literal, goal.plans
                 if key in shapes:
                     errors.append(
                         error(
@@ -151,8 +187,10 @@ class _Rewrite:
                         )
                     )
                     continue
+                internal = goal.dispatcher is not None
+                forward = False if internal else self._forward(key, plans)
                 builder = GoalBuilder(
-                    literal, plans, scope.options, self._forward(key, plans), self.runtime
+                    literal, plans, scope.options, forward, self.runtime, internal
                 )
                 try:
                     shapes[key] = builder.build()
@@ -160,9 +198,16 @@ class _Rewrite:
                     errors.append(_annotation_error(exc.literal))
                     continue
                 entry[key] = entry_annotations(scope.options)
-                for goal_plan in plans:
-                    owner[id(goal_plan.plan)] = key
-        self._refuse_outside(owner, shapes, errors)
+                if goal.dispatcher is not None:
+                    dispatcher = goal.dispatcher
+                    target = dispatcher.body.formulas[0]
+                    posted = rewrite_goal_posts(target, {key: entry[key]})
+                    dispatcher = dataclasses.replace(dispatcher, body=Body((posted,)))
+                    shapes[key].plans.insert(0, (dispatcher, None))
+                for original in goal.originals:
+                    owner[id(original)] = key
+                    groups.add(_group_key(original))
+        self._refuse_outside(owner, groups, errors)
         if errors:
             raise DiagnosticError(errors)
         items, provenance = self._emit(kept, shapes, owner, entry)
@@ -264,10 +309,10 @@ class _Rewrite:
             values[arg.functor] = arg.args[0].functor
         return _valid(dataclasses.replace(base, **values), block.span)
 
-    def _goals(self, scope: _Scope, errors: list[Diagnostic]):
-        """(key, trigger literal, plans) of every AP goal of ``scope``, in source order."""
+    def _goals(self, scope: _Scope, errors: list[Diagnostic]) -> list[_Goal]:
+        """Every AP goal of ``scope`` in source order, with belief events turned into goals."""
         annotation = scope.options.annotation
-        marked: dict[tuple, list[APLiteral]] = {}
+        marked: set[tuple] = set()
         plans_of: dict[tuple, list[Plan]] = {}
         for plan in _all_items(scope.items):
             if not isinstance(plan, Plan):
@@ -277,29 +322,60 @@ class _Rewrite:
             except SelectError as exc:
                 errors.append(error(exc.message, exc.span or plan.span))
                 continue
-            trigger = plan.trigger
-            goal = (
-                trigger.op == "+"
-                and trigger.type == "achieve"
-                and isinstance(trigger.literal, Literal)
-            )
-            if goal:
-                key = goal_key(trigger.literal)  # type: ignore[arg-type]
-                plans_of.setdefault(key, []).append(plan)
+            key = _group_key(plan)
+            if key is None:
                 if found:
-                    marked.setdefault(key, []).extend(found)
-            elif found:
-                errors.append(_non_goal_error(plan))
+                    errors.append(_non_goal_error(plan))
+                continue
+            plans_of.setdefault(key, []).append(plan)
+            if found:
+                marked.add(key)
+        goals = []
         for key, plans in plans_of.items():
             if key not in marked:
                 continue
             goal_plans = []
+            dispatcher = None
+            literal = plans[0].trigger.literal
+            if key[0] == "belief":
+                literal, dispatcher = self._belief_goal(key, plans[0])
             for plan in plans:
-                found = find_ap_literals(plan, annotation, self.rule_heads)
                 if plan.subplans is not None:
                     errors.append(error("plans with sub-plans cannot be rewritten", plan.span))
-                goal_plans.append(GoalPlan(self.index[id(plan)], plan, self._revealable(found)))
-            yield key, plans[0].trigger.literal, goal_plans
+                found = find_ap_literals(plan, annotation, self.rule_heads)
+                if dispatcher is not None:
+                    trigger = Trigger(
+                        "+", "achieve", Literal(literal.functor, (plan.trigger.literal,))
+                    )
+                    plan = dataclasses.replace(plan, trigger=trigger)
+                goal_plans.append(
+                    GoalPlan(self.index[id(plans[len(goal_plans)])], plan, self._revealable(found))
+                )
+            goals.append(_Goal(goal_key(literal), literal, goal_plans, plans, dispatcher))
+        return goals
+
+    def _belief_goal(self, key: tuple, first: Plan) -> tuple[Literal, Plan]:
+        """The goal a belief event becomes, and the plan that posts it for the event."""
+        _, op, negated, functor, arity = key
+        stem = f"ap_on_{'added' if op == '+' else 'removed'}_{'not_' if negated else ''}{functor}"
+        name = stem
+        number = 1
+        while any(name == k[1] for k in self.goal_names):
+            number += 1
+            name = f"{stem}_{number}"
+        self.goal_names.add((False, name, 1))
+        literal = Literal(name, (Var("Event"),))
+        args = tuple(Var(f"V{i + 1}") for i in range(arity))
+        event = Literal(
+            functor,
+            args,
+            (Literal("source", (Var("Source"),)),),
+            negated=negated,
+            annots_tail=Var("Others"),
+        )
+        goal = Literal(name, (event,))
+        dispatcher = Plan(Trigger(op, "belief", event), body=Body((BodyLiteral("!", goal),)))
+        return literal, dispatcher
 
     def _revealable(self, found: list[APLiteral]) -> tuple[APLiteral, ...]:
         """The AP literals that have an AP plan; a warning for each that has none."""
@@ -349,21 +425,15 @@ class _Rewrite:
         return False
 
     def _refuse_outside(
-        self, owner: dict[int, tuple], shapes: dict[tuple, GoalShape], errors: list[Diagnostic]
+        self, owner: dict[int, tuple], groups: set[tuple], errors: list[Diagnostic]
     ) -> None:
         for plan in self.all_plans:
-            literal = plan.trigger.literal
-            if (
-                plan.trigger.op == "+"
-                and plan.trigger.type == "achieve"
-                and isinstance(literal, Literal)
-                and goal_key(literal) in shapes
-                and id(plan) not in owner
-            ):
+            group = _group_key(plan)
+            if group in groups and id(plan) not in owner:
                 errors.append(
                     error(
-                        f"this plan for {_show(goal_key(literal))} is outside the rewritten part "
-                        "of the program, so it would be relevant to every generated goal",
+                        "this plan is outside the rewritten part of the program, but it is "
+                        "relevant to the events of an active-perception goal rewritten there",
                         plan.span,
                         notes=("keep all plans of an active-perception goal in the same scope",),
                     )

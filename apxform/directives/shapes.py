@@ -135,6 +135,7 @@ class GoalBuilder:
         options: Options,
         forward: bool,
         runtime: str,
+        internal: bool = False,
     ) -> None:
         self.functor = literal.functor
         self.negated = literal.negated
@@ -152,6 +153,9 @@ class GoalBuilder:
         self.entry = self._entry_vars()
         self.tail = Var(self.fresh.new("Annots")) if forward else None
         self.kind = reveal_kind(options)
+        # a goal apxform made for a belief event: nobody else posts it, and like the
+        # belief event it stands for it must not fail when no plan is applicable
+        self.internal = internal
         self._instances: dict[int, _Instance] = {}
 
     # ---------------------------------------------------------------- naming
@@ -212,7 +216,8 @@ class GoalBuilder:
         assert isinstance(renamed, Literal)
         guards: list[Term] = []
         if not _general_args(trigger):
-            guards.append(BinOp("=", self.goal(()), self.goal((), args=renamed.args)))
+            # plan side first: its annotations must be a subset of the event's, as in relevance
+            guards.append(BinOp("=", self.goal((), args=renamed.args), self.goal(())))
         for annotation in renamed.annots:
             if self.tail is None:
                 raise UnsupportedAnnotation(trigger)
@@ -324,7 +329,11 @@ class GoalBuilder:
             self._grouped(shape)
         else:
             self._individual(shape)
-        shape.tail.append(self._bare_entry())
+        if self.internal:
+            annots = (RP,) if self.options.mode == "grouped" else (RP, label_atom(len(self.plans)))
+            shape.plans.append((Plan(self._trigger(self.goal(annots, self.tail))), None))
+        else:
+            shape.tail.append(self._bare_entry())
         shape.needs = self.needs
         return shape
 

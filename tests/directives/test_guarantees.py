@@ -83,7 +83,6 @@ def test_user_failure_plans_are_kept_and_no_chain_ends_with_an_empty_plan() -> N
 @pytest.mark.parametrize(
     ("plan", "kind"),
     [
-        ("+seen(V) : b[ap(100)] <- go(V).", "+belief"),
         ("+?q : b[ap] <- go.", "+test-goal"),
         ("-!g : b[ap] <- go.", "-goal"),
     ],
@@ -96,6 +95,19 @@ def test_non_goal_trigger_with_ap_context_is_refused_naming_the_line(plan: str, 
     assert diagnostic.severity == "error"
     assert diagnostic.span is not None and diagnostic.span.line == 3
     assert kind in diagnostic.message
+
+
+def test_belief_triggered_plans_with_ap_context_become_a_goal_that_never_fails() -> None:
+    source = "+seen(V)[source(percept)] : b[ap(100)] <- go(V).\n+seen(V) <- log(V).\n" + AP_PLANS
+    result = run(source, 2)
+    out = flat(print_program(result.program))
+    assert out.startswith(
+        "+seen(V1)[source(Source)|Others] <- !ap_on_added_seen(seen(V1)[source(Source)|Others])[ap]."
+    )
+    assert "+!ap_on_added_seen(seen(V)[source(percept)])[rp] : b <- go(V)." in out
+    # a belief event with no applicable plan is dropped silently: so is its goal
+    assert "+!ap_on_added_seen(V1)[rp]." in out
+    assert result.provenance[:4] == (None, None, 0, 1)
 
 
 def test_already_rewritten_input_is_refused() -> None:
@@ -211,7 +223,7 @@ def test_trigger_variables_instantiate_the_reveal() -> None:
 def test_non_general_trigger_reveals_only_when_relevant() -> None:
     source = "+!g(1) : b[ap] <- one.\n+!g(X) : c[ap] <- any.\n" + AP_PLANS
     out = text(source, 2)
-    assert "for (g(X) = g(1)) { !update(b[ap(0)])[ap] }" in out
+    assert "for (g(1) = g(X)) { !update(b[ap(0)])[ap] }" in out
 
 
 # ---------------------------------------------------------------- option shapes
