@@ -80,7 +80,8 @@ def rewrite_goal_posts(node, entry: EntryAnnots):
             subplans = tuple(rewrite_goal_posts(p, entry) for p in subplans)
         if body is node.body and subplans is node.subplans:
             return node
-        return dataclasses.replace(node, body=body, subplans=subplans, span=None)
+        # the span stays so the printer keeps the comments written before the plan
+        return dataclasses.replace(node, body=body, subplans=subplans)
     if isinstance(node, Literal):
         args = tuple(rewrite_goal_posts(a, entry) for a in node.args)
         return node if _same(args, node.args) else dataclasses.replace(node, args=args, span=None)
@@ -97,7 +98,7 @@ def rewrite_initial_goal(goal: InitialGoal, entry: EntryAnnots) -> InitialGoal:
     key = goal_key(goal.literal)
     if key not in entry:
         return goal
-    return InitialGoal(with_annots(goal.literal, *entry[key]), goal.op)
+    return InitialGoal(with_annots(goal.literal, *entry[key]), goal.op, span=goal.span)
 
 
 def _same(new: tuple, old: tuple) -> bool:

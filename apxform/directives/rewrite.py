@@ -454,6 +454,9 @@ class _Rewrite:
                     if key not in emitted:
                         emitted.add(key)
                         for plan, origin in shapes[key].plans:
+                            if origin is not None:
+                                # a user plan's body may post any AP goal, its own too
+                                plan = rewrite_goal_posts(plan, entry)
                             out.append(plan)
                             provenance.append(origin)
                     continue

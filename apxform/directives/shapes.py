@@ -353,7 +353,6 @@ class GoalBuilder:
             trigger=self._trigger(with_annots(trigger, *annots)),
             context=None if plan.context is None else strip_ap(plan.context),
             label=label,
-            span=None,
         )
 
     def _grouped(self, shape: GoalShape) -> None:

@@ -55,6 +55,13 @@ def test_goals_posted_from_everywhere_reach_the_rewritten_plans() -> None:
     assert body.count("!g[ap, l_1]") == 10  # counts !!g[ap, l_1] too: every post of the body
 
 
+def test_goal_posts_inside_the_rewritten_plans_are_annotated_too() -> None:
+    source = "+!g : b[ap] <- turn; !g.\n+!g <- !!h; !g.\n+!h : c[ap] <- x.\n" + AP_PLANS
+    out = flat(text(source, 3))
+    assert "+!g[rp, l_1] : b <- turn; !g[ap, l_1]." in out
+    assert "+!g[rp, l_2] <- !!h[ap, l_1]; !g[ap, l_1]." in out
+
+
 def test_goal_sent_by_another_agent_enters_through_the_bare_entry_plan() -> None:
     from apxform.syntax.printer import print_term
 

@@ -1,0 +1,22 @@
+// Options written in the program: a block with its own approach.
+!g[ap, l_1].
++!g[ap, l_1]
+   <- !update(c, 3000)[ap];
+      if (not not c) { !update(b, 1000)[ap] };
+      !g[rp, l_1].
++!g[ap, l_2] <- !update(c, 3000)[ap]; !g[rp, l_2].
++!g[rp, l_1] : b & c <- .print("both").
++!g[rp, l_1] <- !g[ap, l_2].
++!g[rp, l_2] : c <- .print("only c").
+
++?b[ap] <- .print("perceiving b").
++?c[ap] <- .print("perceiving c").
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, l_1, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

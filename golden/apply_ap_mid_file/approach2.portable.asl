@@ -1,0 +1,22 @@
+// The Java library's directive: only what is above `{ apply_ap }` is rewritten.
+!g[ap].
+!h.
++!g[ap] <- !update(b, 1000)[ap]; !g[rp].
+
++!g[rp] : b <- .print("g with b").
++!g[rp] <- .print("g without b").
+
++?b[ap] <- .print("perceiving b").
+
+// below the directive: not rewritten (h keeps its AP-looking context as is)
++!h : c[ap] <- .print("h").
++!h <- .print("h without c").
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

@@ -1,0 +1,21 @@
++alarm(V1)[source(Source)|Others]
+   <- !ap_on_added_alarm(alarm(V1)[source(Source)|Others])[ap, l_1].
++!ap_on_added_alarm(V1)[ap, l_1]
+   <- for (ap_on_added_alarm(alarm(Zone)[source(percept)]) = ap_on_added_alarm(V1)) { !update(intruder(Zone), 500)[ap] };
+      !ap_on_added_alarm(V1)[rp, l_1].
++!ap_on_added_alarm(V1)[ap, l_2] <- !ap_on_added_alarm(V1)[rp, l_2].
+// A plan triggered by a belief addition, with an AP literal in its context.
++!ap_on_added_alarm(alarm(Zone)[source(percept)])[rp, l_1] : intruder(Zone)
+   <- .print("intruder in ", Zone).
++!ap_on_added_alarm(V1)[rp, l_1] <- !ap_on_added_alarm(V1)[ap, l_2].
++!ap_on_added_alarm(alarm(Zone))[rp, l_2] <- .print("false alarm in ", Zone).
++!ap_on_added_alarm(V1)[rp, l_2].
+
++?intruder(Z)[ap] <- camera(Z).
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

@@ -1,0 +1,21 @@
+// Labelled plans keep their labels; the ap annotation of a label is how
+// `annotation = plans` marks a whole context.
+!g[ap].
++!g[ap] <- !update(far(_), 1000)[ap]; !g[rp].
+
+@fast +!g[rp] : near(X) & clear(X) <- go(X).
+@slow +!g[rp] : far(X) <- .print("far: ", X).
+@fallback[atomic] +!g[rp] <- .print("stay").
+
++?near(X)[ap] <- sense_near.
++?clear(X)[ap] <- sense_clear.
++?far(X)[ap] <- sense_far.
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

@@ -1,0 +1,25 @@
+// Labelled plans keep their labels; the ap annotation of a label is how
+// `annotation = plans` marks a whole context.
+!g[ap, l_1].
++!g[ap, l_1] <- !g[rp, l_1].
++!g[ap, l_2] <- !update(far(_), 1000)[ap]; !g[rp, l_2].
++!g[ap, l_3] <- !g[rp, l_3].
+
+@fast +!g[rp, l_1] : near(X) & clear(X) <- go(X).
++!g[rp, l_1] <- !g[ap, l_2].
+@slow +!g[rp, l_2] : far(X) <- .print("far: ", X).
++!g[rp, l_2] <- !g[ap, l_3].
+@fallback[atomic] +!g[rp, l_3] <- .print("stay").
+
++?near(X)[ap] <- sense_near.
++?clear(X)[ap] <- sense_clear.
++?far(X)[ap] <- sense_far.
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, l_1, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

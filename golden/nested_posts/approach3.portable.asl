@@ -1,0 +1,27 @@
+// The AP goal is posted with !!, inside if/elif/else, while, for, forks and plan terms.
+!!look[ap, l_1].
+
++!start
+   <- if (mode(fast)) { !look[ap, l_1] } elif (mode(slow)) { !!look[ap, l_1] } else { for (.range(I, 1, 3)) { !look[ap, l_1] } };
+      while (not done) { !look[ap, l_1] };
+      !look[ap, l_1] |&| !other;
+      .add_plan({ +!later <- !look[ap, l_1] }).
++!look[ap, l_1] <- !update(target(_), 100)[ap]; !look[rp, l_1].
++!look[ap, l_2] <- !look[rp, l_2].
+
++!look[rp, l_1] : target(T) <- point_at(T).
++!look[rp, l_1] <- !look[ap, l_2].
++!look[rp, l_2] <- .print("nothing to look at").
+
++!other <- .print("other").
+
++?target(T)[ap] <- camera_on; .wait(10); camera_off.
++!look[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !look[ap, l_1, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

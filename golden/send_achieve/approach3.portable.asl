@@ -1,0 +1,23 @@
++!inspect(Area)[ap, l_1|Annots]
+   <- for (.member(source(Who), Annots)) { !update(damage(Area1, _), 3000)[ap] };
+      !inspect(Area)[rp, l_1|Annots].
++!inspect(Area)[ap, l_2|Annots] <- !inspect(Area)[rp, l_2|Annots].
+// The worker receives `.send(worker, achieve, inspect(Area))` from a boss agent:
+// the goal arrives as !inspect(Area)[source(boss)], without the ap annotation,
+// and enters the rewritten plans through the bare entry plan. The user plan
+// reads the sender from source(Who), which is forwarded through the chain.
++!inspect(Area)[rp, l_1, source(Who)] : damage(Area, Level)
+   <- .send(Who, tell, damage(Area, Level)).
++!inspect(Area)[rp, l_1|Annots] <- !inspect(Area)[ap, l_2|Annots].
++!inspect(Area)[rp, l_2, source(Who)] <- .send(Who, tell, no_damage(Area)).
+
++?damage(A, _)[ap] <- fly_over(A); take_picture(A).
++!inspect(Area)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !inspect(Area)[ap, l_1, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.
