@@ -20,6 +20,8 @@ from pathlib import Path
 
 from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.parsers.lalr_interactive_parser import InteractiveParser
+from lark.parsers.lalr_parser_state import ParserState
 
 from apxform.syntax import ast
 from apxform.syntax.ast import (
@@ -458,30 +460,67 @@ _TERMINAL_WORDS = {
     "$END": "end of input",
 }
 _TERM_STARTS = {"ATOM", "VAR", "NUMBER", "STRING", "UNNAMEDVAR"}
+# tokens that only start a term, folded into "a term" / "a literal" when those are expected
+_TERM_PUNCTUATION = {"(", "[", "{", "-", "+", "~", "::", "not"}
+_LITERAL_PUNCTUATION = {"~", "::"}
+_OPERATORS = {"&", "|", "*", "+", "-", "/", "<", "=", ">", "**", "<=", "==", ">=", "=..", "\\==",
+              "div", "mod"}
+
+
+class _NoLexer:
+    """Stands in for lark's lexer thread when asking a parser state what it accepts."""
+
+    _Token = Token
+
+
+def _acceptable(exc: UnexpectedInput, fallback: set[str]) -> set[str]:
+    """The terminals that could really come next (LALR lookaheads before reductions are wider)."""
+    parser = getattr(exc, "interactive_parser", None)
+    state = getattr(exc, "state", None)
+    try:
+        if parser is None and isinstance(state, ParserState):
+            parser = InteractiveParser(None, state, _NoLexer())
+        if parser is not None:
+            return set(parser.accepts())
+    except Exception:  # noqa: BLE001 - best effort: a worse message, never a crash
+        pass
+    return fallback
 
 
 def _expected_words(expected: set[str], lark: Lark, stack: list) -> tuple[str, ...]:
     names = set(expected)
+    by_name = {t.name: t for t in lark.terminals}
+
+    def value(name: str) -> str | None:
+        terminal = by_name.get(name)
+        return terminal.pattern.value if terminal is not None and terminal.pattern.type == "str" \
+            else None
+
     words: list[str] = []
     if _TERM_STARTS <= names:
-        names -= _TERM_STARTS | {"LSQB", "LPAR", "LBRACE", "MINUS", "PLUS", "TILDE", "__ANON_0"}
-        names.discard("NOT")
+        names = {n for n in names - _TERM_STARTS if value(n) not in _TERM_PUNCTUATION}
         words.append("a term")
     elif {"ATOM", "VAR"} <= names:
-        names -= {"ATOM", "VAR", "UNNAMEDVAR", "TILDE"}
+        names = {n for n in names - {"ATOM", "VAR", "UNNAMEDVAR"}
+                 if value(n) not in _LITERAL_PUNCTUATION}
         words.append("a literal or variable")
-    by_name = {t.name: t for t in lark.terminals}
-    for name in sorted(names):
-        if name in _TERMINAL_WORDS:
-            word = _TERMINAL_WORDS[name]
-        elif name in by_name and by_name[name].pattern.type == "str":
-            word = f"'{by_name[name].pattern.value}'"
-        else:
-            word = name.lower()
+    elif "ATOM" in names:
+        names = {n for n in names - {"ATOM"} if value(n) not in _LITERAL_PUNCTUATION}
+        words.append("an atom")
+    if sum(1 for n in names if value(n) in _OPERATORS) >= 5:
+        names = {n for n in names if value(n) not in _OPERATORS}
+        words.append("an operator")
+    rest = []
+    for name in names:
         if name == "DOT":
-            word = f"'.' to end the {_component(stack)}"
-        words.append(word)
-    return tuple(dict.fromkeys(words))
+            rest.append(f"'.' to end the {_component(stack)}")
+        elif name in _TERMINAL_WORDS:
+            rest.append(_TERMINAL_WORDS[name])
+        elif value(name) is not None:
+            rest.append(f"'{value(name)}'")
+        else:
+            rest.append(name.lower())
+    return tuple(dict.fromkeys(words + sorted(rest, key=lambda w: (len(w), w))))
 
 
 def _component(stack: list) -> str:
@@ -527,28 +566,47 @@ def _diagnose(exc: UnexpectedInput, file: str, text: str, lark: Lark) -> tuple[D
         else:
             message = f"unexpected character {ch!r}"
         stack = _stack(exc)
-        expected = _expected_words(set(exc.allowed or ()), lark, stack)
+        expected = _expected_words(_acceptable(exc, set(exc.allowed or ())), lark, stack)
         return error(message, _point(file, text, pos), expected, notes), pos
     if isinstance(exc, UnexpectedToken):
         tok = exc.token
         stack = _stack(exc)
-        expected = _expected_words(set(exc.expected), lark, stack)
+        expected = _expected_words(_acceptable(exc, set(exc.expected)), lark, stack)
         if tok.type == "$END":
             pos = len(text)
             return error("unexpected end of input", _point(file, text, pos), expected), pos
         pos = tok.start_pos
         span = Span(file, pos, tok.end_pos, tok.line, tok.column, tok.end_line, tok.end_column)
-        return error(f"unexpected {_describe(tok)}", span, expected), pos
+        notes: tuple[str, ...] = ()
+        previous = _last_line(stack)
+        if any(word.startswith("'.'") for word in expected) and previous and previous < tok.line:
+            notes = (f"is a '.' missing at the end of line {previous}?",)
+        if tok.type == "ATOM" and tok.value.startswith(".") and pos > 0 and \
+                not text[pos - 1].isspace():
+            notes = (*notes, _DOT_NOTE)
+        if text.startswith("/*", pos):
+            return error("unterminated comment '/*'", span, (), ("a comment ends with '*/'",)), pos
+        return error(f"unexpected {_describe(tok)}", span, expected, notes), pos
     assert isinstance(exc, UnexpectedEOF)
     pos = len(text)
     return error("unexpected end of input", _point(file, text, pos)), pos
 
 
+def _last_line(stack: list) -> int | None:
+    """The line where the text parsed so far ends."""
+    for value in reversed(stack):
+        if type(value) is Token:
+            return value.end_line
+        span = getattr(value, "span", None)
+        if span is not None:
+            return span.end_line
+    return None
+
+
 def _stack(exc: UnexpectedInput) -> list:
     parser = getattr(exc, "interactive_parser", None)
-    if parser is None:
-        return []
-    return list(parser.parser_state.value_stack)
+    state = parser.parser_state if parser is not None else getattr(exc, "state", None)
+    return list(getattr(state, "value_stack", ()))
 
 
 # a `.` that ends a component (not the dots of `=..`), where parsing resumes after an error
