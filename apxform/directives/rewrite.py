@@ -150,6 +150,7 @@ class _Rewrite:
             for p in self.all_plans
             if isinstance(p.trigger.literal, Literal)
         }
+        self.annotated = self._annotated_goals()
         self.ap_plan_keys = {
             goal_key(p.trigger.literal)
             for p in self.all_plans
@@ -399,30 +400,34 @@ class _Rewrite:
             literal = goal_plan.plan.trigger.literal
             if isinstance(literal, Literal) and (literal.annots or literal.annots_tail is not None):
                 return True
+        return key in self.annotated
+
+    def _annotated_goals(self) -> set[tuple]:
+        """Goals whose annotations someone reads or writes: failure plans reading more than
+        the failure annotations, posts written with annotations (one pass over the program)."""
+        found: set[tuple] = set()
         for plan in self.all_plans:
             literal = plan.trigger.literal
             if (
                 plan.trigger.type == "achieve"
                 and plan.trigger.op != "+"
                 and isinstance(literal, Literal)
-                and goal_key(literal) == key
-                and (
-                    literal.annots_tail is not None
-                    or any(_annotation_name(a) not in _FAILURE_ANNOTS for a in literal.annots)
-                    or any(_annotation_name(a) == "source" for a in literal.annots)
-                )
             ):
-                return True
+                names = {_annotation_name(a) for a in literal.annots}
+                if literal.annots_tail is not None or "source" in names or names - _FAILURE_ANNOTS:
+                    found.add(goal_key(literal))
             for node in walk_term(plan.body):
                 if (
                     isinstance(node, BodyLiteral)
                     and node.op in ("!", "!!")
                     and isinstance(node.term, Literal)
-                    and goal_key(node.term) == key
                     and (node.term.annots or node.term.annots_tail is not None)
                 ):
-                    return True
-        return False
+                    found.add(goal_key(node.term))
+        for item in _all_items(self.program.items):
+            if isinstance(item, InitialGoal) and item.literal.annots:
+                found.add(goal_key(item.literal))
+        return found
 
     def _refuse_outside(
         self, owner: dict[int, tuple], groups: set[tuple], errors: list[Diagnostic]
