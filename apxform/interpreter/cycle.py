@@ -1,0 +1,866 @@
+"""Jason's reasoning cycle, one function per step of the thesis's figure 3.12.
+
+``Agent.reasoning_cycle`` runs :meth:`~Agent.sense` (percepts, one message,
+due timers), :meth:`~Agent.deliberate` (select event, option selection,
+intended means) and :meth:`~Agent.act` (action feedback, select intention,
+execute one body formula, clear finished intended means).
+
+Option selection (relevant plans, then the applicable plan) is the one step the
+direct active-perception semantics changes; it is an :class:`OptionSelection`
+object. A selection may *suspend*: instead of an option it returns a generator
+that yields :class:`SubGoal` requests; the cycle posts each as a sub-goal on
+top of the deliberating intention and resumes the generator with a
+:class:`SubGoalResult` when the sub-goal ends (see docs/interpreter.md).
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections import deque
+from collections.abc import Callable, Generator
+from dataclasses import dataclass
+from itertools import count
+from typing import Any
+
+from apxform.interpreter.beliefs import BeliefBase, is_source
+from apxform.interpreter.plans import Node, Plan, PlanLibrary
+from apxform.interpreter.solve import IAError, first_solution
+from apxform.interpreter.terms import (
+    NIL,
+    AnnotVar,
+    Call,
+    CodeTerm,
+    Cons,
+    Expr,
+    FreshVar,
+    Struct,
+    Term,
+    Var,
+    add_annot,
+    format_term,
+    merge_annots,
+)
+from apxform.interpreter.trace import Trace, TraceRecord
+from apxform.interpreter.unify import CONTEXT, apply, undo, unify
+
+MAX_DEPTH = 10_000
+"""Intended means in one intention before the run stops as a runaway program."""
+
+
+class RunawayError(Exception):
+    """The program ran away: too many cycles or too deep an intention."""
+
+
+class StopMAS(Exception):
+    """Raised inside the cycle when ``.stopMAS`` ran."""
+
+
+# ---------------------------------------------------------------- circumstance
+
+
+class Event:
+    """A triggering event: ``op`` is ``+``/``-``/``^``, ``type`` achieve/test/belief."""
+
+    __slots__ = ("op", "type", "literal", "intention", "target", "resume")
+
+    def __init__(self, op: str, type_: str, literal: Term, intention: Intention | None = None,
+                 target: Any = None) -> None:
+        self.op = op
+        self.type = type_
+        self.literal = literal
+        self.intention = intention
+        # for -!g events: the intended means whose failure is handled (None: the event's goal)
+        self.target = target
+        self.resume = None
+
+    def __repr__(self) -> str:
+        return format_event(self.op, self.type, self.literal)
+
+
+_TYPE_SIGN = {"achieve": "!", "test": "?", "belief": ""}
+
+
+def format_event(op: str, type_: str, literal: Term) -> str:
+    """``+!g(1)[source(self)]``."""
+    return op + _TYPE_SIGN[type_] + format_term(literal)
+
+
+NOT_HANDLER = object()
+
+
+class IntendedMeans:
+    """A plan instance on an intention: its unifier and the nodes still to run."""
+
+    __slots__ = ("plan", "unif", "cont", "op", "type", "literal", "waiting", "handles",
+                 "deliberation", "fork")
+
+    def __init__(self, plan: Plan, unif: dict, op: str, type_: str, literal: Term) -> None:
+        self.plan = plan
+        self.unif = unif
+        self.cont: list[Node] = [plan.body] if plan.body is not None else []
+        self.op = op
+        self.type = type_
+        self.literal = literal
+        self.waiting: Term = None
+        self.handles: Any = NOT_HANDLER
+        self.deliberation: Any = None
+        self.fork: Any = None
+
+    def trigger_literal(self) -> Term:
+        """The event literal with this intended means' bindings."""
+        return apply(self.literal, self.unif)
+
+
+class Intention:
+    """A stack of intended means (top at the end)."""
+
+    _ids = count(1)
+
+    __slots__ = ("id", "stack", "wait", "alive", "suspended", "parked", "atomic",
+                 "fork_parent", "fork_children", "fork_op", "to_drop")
+
+    def __init__(self) -> None:
+        self.id = next(Intention._ids)
+        self.stack: list[IntendedMeans] = []
+        self.wait: str | None = None
+        self.alive = True
+        self.suspended = False
+        self.parked = False
+        self.atomic = 0
+        self.fork_parent: Intention | None = None
+        self.fork_children: list[Intention] | None = None
+        self.fork_op: str | None = None
+        self.to_drop: list[Intention] | None = None
+
+    def push(self, im: IntendedMeans) -> None:
+        """Push an intended means."""
+        self.stack.append(im)
+        if im.plan.atomic:
+            self.atomic += 1
+        if len(self.stack) > MAX_DEPTH:
+            raise RunawayError(
+                f"intention depth exceeded {MAX_DEPTH} intended means (goal "
+                f"{format_term(im.trigger_literal())}): runaway recursion?"
+            )
+
+    def pop(self) -> IntendedMeans:
+        """Pop the top intended means."""
+        im = self.stack.pop()
+        if im.plan.atomic:
+            self.atomic -= 1
+        return im
+
+    def goals(self) -> list[Term]:
+        """The achievement goals of this intention, from the top down."""
+        return [im.trigger_literal() for im in reversed(self.stack) if im.op == "+" and im.type == "achieve"]
+
+
+# ---------------------------------------------------------------- option selection
+
+
+@dataclass(slots=True)
+class Option:
+    """A chosen plan with the unifier of its trigger and context."""
+
+    plan: Plan
+    unif: dict
+
+
+@dataclass(frozen=True, slots=True)
+class NoOption:
+    """No plan for the event: ``reason`` is ``no_relevant`` or ``no_applicable``."""
+
+    reason: str
+    annots: tuple[Term, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class SubGoal:
+    """A request of a suspended deliberation: run ``op type literal`` on top of the
+    deliberating intention (e.g. ``+ test b[ap]``) and resume me when it ends."""
+
+    literal: Term
+    type: str = "test"
+    op: str = "+"
+
+
+@dataclass(frozen=True, slots=True)
+class SubGoalResult:
+    """What a resumed deliberation receives: whether the sub-goal succeeded, why not."""
+
+    ok: bool
+    annots: tuple[Term, ...] = ()
+
+
+Selection = Option | NoOption | Generator[SubGoal, SubGoalResult, "Option | NoOption"]
+
+
+class OptionSelection:
+    """Jason's default: relevant plans in library order, the first applicable, first solution."""
+
+    def select(self, agent: Agent, event: Event) -> Selection:
+        """Deliberate about ``event``."""
+        return self.first_applicable(agent, event, agent.pl.candidates(event.op, event.type, event.literal))
+
+    @staticmethod
+    def relevant(plan: Plan, event: Event) -> dict | None:
+        """The unifier of ``plan``'s trigger with the event, or None."""
+        b: dict = {}
+        if unify(plan.pattern, event.literal, b, []):
+            return b
+        return None
+
+    @staticmethod
+    def applicable(agent: Agent, plan: Plan, b: dict, intention: Intention | None) -> bool:
+        """Evaluate ``plan``'s context under ``b`` (first solution kept in ``b``)."""
+        if plan.context is None:
+            return True
+        fn = plan.context_fn
+        if fn is not None:
+            return fn(b)
+        return first_solution(agent, plan.context, b, [], intention)
+
+    def first_applicable(self, agent: Agent, event: Event, plans: list[Plan]) -> Option | NoOption:
+        """The first relevant plan whose context holds."""
+        relevant = False
+        pattern_unify = unify
+        for plan in plans:
+            b: dict = {}
+            if not pattern_unify(plan.pattern, event.literal, b, []):
+                continue
+            relevant = True
+            if plan.context is None:
+                return Option(plan, b)
+            fn = plan.context_fn
+            if fn is not None:
+                if fn(b):
+                    return Option(plan, b)
+            elif first_solution(agent, plan.context, b, [], event.intention):
+                return Option(plan, b)
+        return NoOption("no_applicable" if relevant else "no_relevant")
+
+
+# ---------------------------------------------------------------- the agent
+
+
+Output = Callable[[str, str], None]
+
+
+class Agent:
+    """One agent: belief base, plan library, circumstance, and its reasoning cycle."""
+
+    def __init__(self, name: str, mas: Any = None, selection: OptionSelection | None = None) -> None:
+        self.name = name
+        self.mas = mas
+        self.bb = BeliefBase()
+        self.pl = PlanLibrary()
+        self.builtin_pl = PlanLibrary()
+        self.events: deque[Event] = deque()
+        self.intentions: deque[Intention] = deque()
+        self.selection = selection or OptionSelection()
+        self.trace: Trace | None = None
+        self.timers: list[tuple[float, int, Intention, Any]] = []
+        self.event_waits: list[tuple[Any, Intention, float | None, Any]] = []
+        self.feedback: deque[tuple[Intention, bool, Term]] = deque()
+        self.pending_actions: set[int] = set()
+        self.pending_asks: dict[str, tuple[Intention, Term]] = {}
+        self.mailbox: deque[Any] = deque()
+        self.parked: list[Intention] = []
+        self.cycles = 0
+        self.current: Intention | None = None
+        self.env: Any = None
+        self._seq = count()
+        self.source_files: dict[str, str] = {}
+
+    # ------------------------------------------------------------ helpers
+
+    def now(self) -> float:
+        """The clock's time in ms."""
+        return self.mas.clock.now() if self.mas is not None else 0.0
+
+    def record(self, kind: str, text: str, plan_index: int | None = None, label: str | None = None) -> None:
+        """Add a trace record when tracing."""
+        if self.trace is not None:
+            self.trace.add(TraceRecord(self.now(), self.name, kind, text, plan_index, label))
+
+    def print_line(self, text: str) -> None:
+        """``.print`` output: to the MAS's output and the trace."""
+        self.record("print", text)
+        if self.mas is not None:
+            self.mas.output(self.name, text)
+
+    def export(self, t: Term, b: dict) -> Term:
+        """``t`` applied, with unbound template variables replaced by fresh ones (bound in ``b``)."""
+        t = apply(t, b)
+        if _is_ground(t):
+            return t
+        return _escape(t, b)
+
+    def prepare(self, t: Term, b: dict) -> Term:
+        """A body literal ready to become an event or belief: exported, ``source(self)`` added."""
+        t = self.export(t, b)
+        if type(t) is Struct:
+            for a in t.annots:
+                if is_source(a):
+                    return t
+            return t.with_annots(add_annot(t.annots, _SOURCE_SELF), t.atail)
+        return t
+
+    # ------------------------------------------------------------ events
+
+    def add_event(self, event: Event) -> None:
+        """Queue an event (Jason's C.addEvent), waking ``.wait`` on it first."""
+        if self.event_waits:
+            self._check_event_waits(event)
+        if self.pl.has_meta_plans and event.op == "+" and event.type == "achieve":
+            self._meta_event(event.literal, "pending")
+        self.events.append(event)
+
+    def update_events(self, event: Event) -> bool:
+        """Queue an event if internal or relevant (Jason's updateEvents); True when queued."""
+        if event.intention is not None or self.pl.has_candidates(event.op, event.type, event.literal):
+            self.add_event(event)
+            return True
+        if self.event_waits:
+            self._check_event_waits(event)
+        return False
+
+    def _meta_event(self, literal: Term, state: str) -> None:
+        if type(literal) is not Struct:
+            return
+        lit = literal.with_annots(add_annot(literal.annots, Struct("state", (Struct(state),))))
+        if self.pl.has_candidates("^", "achieve", lit):
+            self.events.append(Event("^", "achieve", lit))
+
+    def _check_event_waits(self, event: Event) -> None:
+        for entry in list(self.event_waits):
+            (op, type_, pattern), intn, deadline, token = entry
+            if op != event.op or type_ != event.type or not intn.alive:
+                continue
+            im = intn.stack[-1]
+            mark: list = []
+            if unify(pattern, event.literal, im.unif, mark):
+                self.event_waits.remove(entry)
+                self.resume(intn)
+            else:
+                undo(im.unif, mark, 0)
+
+    # ------------------------------------------------------------ the cycle
+
+    def reasoning_cycle(self) -> bool:
+        """One reasoning cycle; True when it did something (an event, a step, a message)."""
+        self.cycles += 1
+        CONTEXT.agent = self
+        busy = self.sense()
+        if self.deliberate():
+            busy = True
+        if self.act():
+            busy = True
+        return busy
+
+    def sense(self) -> bool:
+        """Percepts, one message, due timers."""
+        busy = False
+        if self.env is not None:
+            percepts = self.env.perceive(self.name)
+            if percepts:
+                self.mas.apply_percepts(self, percepts)
+                busy = True
+        if self.mailbox:
+            self.mas.handle_message(self, self.mailbox.popleft())
+            busy = True
+        if self.timers and self.timers[0][0] <= self.now():
+            self._wake_timers()
+            busy = True
+        return busy
+
+    def _wake_timers(self) -> None:
+        now = self.now()
+        while self.timers and self.timers[0][0] <= now:
+            _, _, intn, token = heapq.heappop(self.timers)
+            if not intn.alive or intn.wait != token:
+                continue
+            if isinstance(token, tuple) and token[0] == "event-timeout":
+                for entry in list(self.event_waits):
+                    if entry[1] is intn:
+                        self.event_waits.remove(entry)
+                intn.wait = None
+                self.fail(intn, "wait_timeout", "timeout in .wait")
+                continue
+            self.resume(intn)
+
+    def add_timer(self, intn: Intention, at: float, token: Any) -> None:
+        """Wake ``intn`` at ``at`` unless its wait changed meanwhile."""
+        heapq.heappush(self.timers, (at, next(self._seq), intn, token))
+
+    def next_timer(self) -> float | None:
+        """When the earliest live timer fires."""
+        while self.timers and not self.timers[0][2].alive:
+            heapq.heappop(self.timers)
+        return self.timers[0][0] if self.timers else None
+
+    def idle(self) -> bool:
+        """Nothing to do now: no event, no runnable intention, no message, no feedback."""
+        return not (self.events or self.intentions or self.mailbox or self.feedback)
+
+    def deliberate(self) -> bool:
+        """Select an event, find an option, add the intended means."""
+        if self.has_atomic_running():
+            return False
+        event = self.select_event()
+        if event is None:
+            return False
+        if event.resume is not None:
+            self._resume_deliberation(event)
+            return True
+        selection = self.select_option(event)
+        self._apply_selection(event, selection)
+        return True
+
+    def select_event(self) -> Event | None:
+        """FIFO (Jason's default selectEvent)."""
+        return self.events.popleft() if self.events else None
+
+    def select_option(self, event: Event) -> Selection:
+        """Relevant and applicable plans: the replaceable step (:class:`OptionSelection`)."""
+        if event.type == "achieve" and event.op == "+" and event.literal.__class__ is Struct \
+                and event.literal.functor == "kqml_received" and self.builtin_pl.plans:
+            return self.selection.first_applicable(
+                self, event, self.builtin_pl.candidates(event.op, event.type, event.literal))
+        return self.selection.select(self, event)
+
+    def _apply_selection(self, event: Event, selection: Selection) -> None:
+        if type(selection) is Option:
+            self.add_intended_means(event, selection)
+        elif type(selection) is NoOption:
+            self.no_option(event, selection)
+        else:
+            self._drive_deliberation(event, selection, None)
+
+    def _drive_deliberation(self, event: Event, gen: Any, result: SubGoalResult | None) -> None:
+        try:
+            request = next(gen) if result is None else gen.send(result)
+        except StopIteration as stop:
+            self._apply_selection(event, stop.value)
+            return
+        intn = event.intention
+        if intn is None:
+            intn = Intention()
+            event.intention = intn
+            event.resume = "external"
+        sub = Event(request.op, request.type, request.literal, intn)
+        sub.resume = (event, gen)
+        self.add_event(sub)
+        intn.wait = "deliberation"
+
+    def _resume_deliberation(self, sub: Event) -> None:
+        if sub.resume == "external":
+            return
+        event, gen = sub.resume
+        selection = self.select_option(Event(sub.op, sub.type, sub.literal, sub.intention))
+        if type(selection) is Option:
+            im = self._new_im(sub, selection)
+            im.deliberation = (event, gen)
+            sub.intention.push(im)
+            self._after_push(sub.intention, im)
+        else:
+            # no plan reveals the literal: a no-op, the deliberation goes on
+            self._drive_deliberation(event, gen, SubGoalResult(True))
+
+    def _new_im(self, event: Event, option: Option) -> IntendedMeans:
+        plan = option.plan
+        im = IntendedMeans(plan, option.unif, event.op, event.type, event.literal)
+        if event.target is not None or (event.op == "-" and event.type == "achieve"):
+            im.handles = event.target
+        if plan.index is not None:
+            self.record("plan", format_event(event.op, event.type, event.literal), plan.index,
+                        plan.label_name)
+        if event.op == "+" and event.type == "test" and type(event.literal) is Struct:
+            lit = event.literal
+            kept = tuple(a for a in lit.annots if not _is_ap(a))
+            if len(kept) != len(lit.annots):
+                kept = tuple(a for a in kept if not is_source(a))
+                self.record("reveal", format_term(lit.with_annots(kept)))
+        return im
+
+    def add_intended_means(self, event: Event, option: Option) -> None:
+        """Rules ExtEv/IntEv: a new intention, or push on the event's intention (with TRO)."""
+        im = self._new_im(event, option)
+        intn = event.intention
+        if intn is None:
+            intn = Intention()
+            intn.push(im)
+            self._after_push(intn, im)
+            return
+        if event.type == "achieve" and event.op == "+" and intn.stack:
+            top = intn.stack[-1]
+            # tail-recursion optimisation (Jason's default): the caller's last formula was this goal
+            if (
+                top.type == "achieve"
+                and not top.cont
+                and top.waiting is not None
+                and top.deliberation is None
+                and top.fork is None
+                and _same_indicator(top.literal, event.literal)
+            ):
+                intn.pop()
+                _carry_fresh_bindings(top.unif, im.unif)
+        intn.push(im)
+        self._after_push(intn, im)
+
+    def _after_push(self, intn: Intention, im: IntendedMeans) -> None:
+        intn.wait = None
+        if self.pl.has_meta_plans and im.op == "+" and im.type == "achieve":
+            self._meta_event(im.trigger_literal(), "executing")
+        self.requeue(intn)
+
+    def no_option(self, event: Event, selection: NoOption) -> None:
+        """Rule Rel2/Appl2: goal events fail, internal belief events go on, others are dropped."""
+        if event.op == "+" and event.type in ("achieve", "test") and event.op != "^":
+            msg = f"found a goal for which there is no {selection.reason[3:]} plan: " + format_event(
+                event.op, event.type, event.literal)
+            self.fail(event.intention, selection.reason, msg, selection.annots, event=event)
+        elif event.intention is not None:
+            if event.resume is not None and event.resume != "external":
+                return
+            self.resume(event.intention)
+
+    def has_atomic_running(self) -> bool:
+        """True when an atomic intention is runnable (it runs alone)."""
+        for intn in self.intentions:
+            if intn.atomic:
+                return True
+        return False
+
+    def act(self) -> bool:
+        """Action feedback, select intention, execute one formula, clear finished means."""
+        busy = False
+        if self.feedback:
+            self._process_feedback()
+            busy = True
+        intn = self.select_intention()
+        if intn is None:
+            return busy
+        self.current = intn
+        if intn.to_drop:
+            for other in intn.to_drop:
+                self.drop_intention(other)
+            intn.to_drop = None
+        im = intn.stack[-1]
+        cont = im.cont
+        if not cont:
+            self.requeue(intn)
+            self.clear_intention(intn)
+            return True
+        node = cont[-1]
+        nxt = node.next
+        if nxt is None:
+            cont.pop()
+        else:
+            cont[-1] = nxt
+        try:
+            node.step.run(self, intn, im, node)
+        except IAError as e:
+            self.fail(intn, "internal_action", str(e), e.annots, body=getattr(node.step, "term", None),
+                      span=getattr(node.step, "span", None))
+        except RecursionError as e:
+            raise RunawayError("a term is nested too deeply to process") from e
+        if intn.wait is None and intn.alive and not intn.parked:
+            self.requeue(intn)
+            self.clear_intention(intn)
+        return True
+
+    def select_intention(self) -> Intention | None:
+        """Round-robin; an atomic intention first."""
+        if not self.intentions:
+            return None
+        for intn in self.intentions:
+            if intn.atomic:
+                self.intentions.remove(intn)
+                return intn
+        return self.intentions.popleft()
+
+    def requeue(self, intn: Intention) -> None:
+        """Put an intention at the end of the running queue."""
+        intn.wait = None
+        if intn.suspended:
+            if not intn.parked:
+                intn.parked = True
+                self.parked.append(intn)
+            return
+        if intn not in self.intentions:
+            self.intentions.append(intn)
+
+    def resume(self, intn: Intention) -> None:
+        """A waiting intention goes on (timer, event, action, message)."""
+        if not intn.alive:
+            return
+        self.requeue(intn)
+        self.clear_intention(intn)
+
+    def clear_intention(self, intn: Intention) -> None:
+        """Rule ClrInt: pop finished intended means, returning their results to the caller."""
+        stack = intn.stack
+        while stack:
+            top = stack[-1]
+            if top.cont or top.waiting is not None:
+                return
+            if top.fork is not None:
+                return
+            intn.pop()
+            if self.pl.has_meta_plans and top.op == "+" and top.type == "achieve":
+                lit = top.trigger_literal()
+                self._meta_event(lit, "achieved")
+                self._meta_event(lit, "finished")
+            if top.deliberation is not None:
+                event, gen = top.deliberation
+                self._remove_running(intn)
+                intn.wait = "deliberation"
+                self._drive_deliberation(event, gen, SubGoalResult(True))
+                return
+            if top.handles is not NOT_HANDLER:
+                target = top.handles
+                if target is not None:
+                    while stack:
+                        if intn.pop() is target:
+                            break
+                if stack:
+                    stack[-1].waiting = None
+                continue
+            if not stack:
+                break
+            base = stack[-1]
+            if base.waiting is not None:
+                if top.type != "belief":
+                    waiting = base.waiting
+                    result = apply(waiting, top.unif)
+                    trail: list = []
+                    unify(waiting, result, base.unif, trail)
+                base.waiting = None
+        if not stack:
+            self.finish_intention(intn)
+
+    def finish_intention(self, intn: Intention) -> None:
+        """An intention with nothing left."""
+        intn.alive = False
+        self._remove_running(intn)
+        parent = intn.fork_parent
+        if parent is not None and parent.alive:
+            self._branch_finished(parent, intn)
+
+    def _remove_running(self, intn: Intention) -> None:
+        try:
+            self.intentions.remove(intn)
+        except ValueError:
+            pass
+
+    def _branch_finished(self, parent: Intention, child: Intention) -> None:
+        children = parent.fork_children or []
+        if parent.fork_op == "|||":
+            parent.to_drop = [c for c in children if c is not child and c.alive]
+        elif any(c.alive for c in children):
+            return
+        parent.fork_children = None
+        top = parent.stack[-1]
+        top.fork = None
+        self.resume(parent)
+
+    def drop_intention(self, intn: Intention) -> None:
+        """Remove an intention without any event."""
+        intn.alive = False
+        self._remove_running(intn)
+        if intn in self.parked:
+            self.parked.remove(intn)
+        for e in list(self.events):
+            if e.intention is intn:
+                self.events.remove(e)
+        for child in intn.fork_children or ():
+            self.drop_intention(child)
+
+    def _process_feedback(self) -> None:
+        intn, ok, reason = self.feedback.popleft()
+        if not intn.alive:
+            return
+        self.pending_actions.discard(intn.id)
+        if ok:
+            self.resume(intn)
+        else:
+            intn.wait = None
+            extra = (Struct("reason", (reason,)),) if reason is not None else ()
+            self.fail(intn, "action_failed", "", extra, body=getattr(intn, "_action", None))
+
+    # ------------------------------------------------------------ failure
+
+    def fail(
+        self,
+        intn: Intention | None,
+        error: str,
+        msg: str,
+        extra: tuple[Term, ...] = (),
+        body: Term = None,
+        span: Any = None,
+        event: Event | None = None,
+    ) -> None:
+        """generateGoalDeletion: post ``-!g`` for the nearest goal with a handler, else drop."""
+        annots = _failure_annots(error, msg, extra, body, span)
+        self.record("failure", _failure_text(event, intn, error))
+        if event is not None and event.op == "+" and event.type == "achieve":
+            lit = event.literal
+            if self.pl.has_candidates("-", "achieve", lit):
+                self._post_failure(lit, annots, intn, None)
+                return
+            if intn is None:
+                return
+        if intn is None:
+            return
+        if event is None:
+            self._remove_running(intn)
+        skip: Any = NOT_HANDLER
+        for im in reversed(intn.stack):
+            if skip is not NOT_HANDLER:
+                if im is skip:
+                    skip = NOT_HANDLER
+                continue
+            if im.handles is not NOT_HANDLER:
+                if im.handles is not None:
+                    skip = im.handles
+                continue
+            if im.deliberation is not None:
+                event_, gen = im.deliberation
+                while intn.stack and intn.stack[-1] is not im:
+                    intn.pop()
+                intn.pop()
+                intn.wait = "deliberation"
+                self._drive_deliberation(event_, gen, SubGoalResult(False, annots))
+                return
+            if im.op == "+" and im.type == "achieve":
+                lit = im.trigger_literal()
+                if self.pl.has_candidates("-", "achieve", lit):
+                    self._post_failure(lit, annots, intn, im)
+                    return
+        self.drop_intention(intn)
+
+    def _post_failure(self, lit: Term, annots: tuple[Term, ...], intn: Intention | None, target: Any) -> None:
+        if type(lit) is Struct:
+            lit = lit.with_annots(merge_annots(lit.annots, annots))
+        if intn is not None:
+            self._remove_running(intn)
+            intn.wait = "event"
+        self.add_event(Event("-", "achieve", lit, intn, target))
+
+
+# ---------------------------------------------------------------- helpers
+
+
+_SOURCE_SELF = Struct("source", (Struct("self"),))
+
+
+def _is_ap(a: Term) -> bool:
+    return type(a) is Struct and a.functor == "ap" and len(a.args) <= 1
+
+
+def _is_ground(t: Term) -> bool:
+    tt = type(t)
+    if tt is float or tt is str:
+        return True
+    if tt is Var or tt is FreshVar:
+        return False
+    return bool(getattr(t, "ground", False))
+
+
+def _escape(t: Term, b: dict) -> Term:
+    """Replace unbound template variables by fresh ones, recording ``template -> fresh`` in ``b``."""
+    tt = type(t)
+    if tt is Var:
+        v = FreshVar(t.name)
+        b[t] = v
+        return v
+    if tt is float or tt is str or tt is FreshVar or t is NIL:
+        return t
+    if tt is Struct:
+        if t.ground:
+            return t
+        atail = t.atail
+        if atail is not None and type(atail) is Var:
+            atail = _escape(atail, b)
+        return Struct(t.functor, tuple(_escape(a, b) for a in t.args),
+                      tuple(_escape(a, b) for a in t.annots), t.neg, t.ns, atail)
+    if tt is Cons:
+        items = []
+        while type(t) is Cons:
+            items.append(_escape(t.head, b))
+            t = t.tail
+        out = _escape(t, b)
+        for item in reversed(items):
+            out = Cons(item, out)
+        return out
+    if tt is AnnotVar:
+        return AnnotVar(_escape(t.var, b), tuple(_escape(a, b) for a in t.annots), t.atail)
+    if tt is Expr:
+        return Expr(t.op, _escape(t.left, b), None if t.right is None else _escape(t.right, b))
+    if tt is Call:
+        return Call(t.name, tuple(_escape(a, b) for a in t.args))
+    if tt is CodeTerm:
+        return t
+    return t
+
+
+def _same_indicator(a: Term, b: Term) -> bool:
+    return (
+        type(a) is Struct
+        and type(b) is Struct
+        and a.functor == b.functor
+        and len(a.args) == len(b.args)
+        and a.neg == b.neg
+        and a.ns == b.ns
+    )
+
+
+def _carry_fresh_bindings(old: dict, new: dict) -> None:
+    """TRO drops an intended means: keep its bindings of fresh variables (results for the caller)."""
+    for k, v in old.items():
+        if type(k) is FreshVar and k not in new:
+            value = apply(v, old)
+            if not _is_ground(value):
+                value = _escape(value, old)
+            new[k] = value
+
+
+def _failure_annots(error: str, msg: str, extra: tuple[Term, ...], body: Term, span: Any) -> tuple[Term, ...]:
+    annots: tuple[Term, ...] = ()
+    for a in (Struct("error", (Struct(error),)), Struct("error_msg", (msg,))):
+        annots = add_annot(annots, a)
+    for a in extra:
+        annots = add_annot(annots, a)
+    if body is not None and not any(type(a) is Struct and a.functor == "code" for a in annots):
+        annots = add_annot(annots, Struct("code", (body,)))
+    if span is not None:
+        annots = add_annot(annots, Struct("code_src", (str(span.file),)))
+        annots = add_annot(annots, Struct("code_line", (float(span.line),)))
+    return annots
+
+
+def _failure_text(event: Event | None, intn: Intention | None, error: str) -> str:
+    if event is not None:
+        goal = format_term(event.literal)
+    elif intn is not None and intn.stack:
+        goal = format_term(intn.stack[-1].trigger_literal())
+    else:
+        goal = "?"
+    return f"{goal} error({error})"
+
+
+__all__ = [
+    "Agent",
+    "Event",
+    "IntendedMeans",
+    "Intention",
+    "NoOption",
+    "Option",
+    "OptionSelection",
+    "RunawayError",
+    "StopMAS",
+    "SubGoal",
+    "SubGoalResult",
+    "format_event",
+]

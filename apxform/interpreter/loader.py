@@ -1,0 +1,320 @@
+"""Loading: an AST program becomes an agent's beliefs, rules, plans and initial goals.
+
+Everything is converted to runtime form here, once. Unknown internal actions
+are reported as located diagnostics (``DiagnosticError``) before anything runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from apxform.interpreter import steps as st
+from apxform.interpreter.beliefs import Rule
+from apxform.interpreter.convert import Scope, is_call, to_runtime
+from apxform.interpreter.plans import Node, Plan, link
+from apxform.interpreter.solve import INTERNAL_ACTIONS
+from apxform.interpreter.terms import (
+    AnnotVar,
+    Call,
+    CodeTerm,
+    Expr,
+    Struct,
+    Term,
+    Var,
+    add_annot,
+    source,
+)
+from apxform.interpreter.unify import FUNCTIONS, apply
+from apxform.syntax import ast
+from apxform.syntax.errors import Diagnostic, DiagnosticError, error
+
+_SOURCE_SELF = source("self")
+
+
+@dataclass
+class Loaded:
+    """What a program contributes to an agent, in source order."""
+
+    beliefs: list[Struct | Rule] = field(default_factory=list)
+    goals: list[tuple[Struct, str]] = field(default_factory=list)
+    plans: list[Plan] = field(default_factory=list)
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+def known_call(name: str) -> bool:
+    """True for a registered internal action or function name."""
+    if name in INTERNAL_ACTIONS:
+        return True
+    return any(n == name for n, _ in FUNCTIONS)
+
+
+class Compiler:
+    """Turns AST components into runtime plans, rules and facts, collecting diagnostics."""
+
+    def __init__(self, file: str = "<string>") -> None:
+        self.file = file
+        self.diagnostics: list[Diagnostic] = []
+
+    # ------------------------------------------------------------ calls
+
+    def check_calls(self, node: object) -> None:
+        """Report every unknown internal action or function in an AST subtree."""
+        stack = [node]
+        while stack:
+            n = stack.pop()
+            if type(n) is ast.Literal and is_call(n) and not known_call(n.functor):
+                self.diagnostics.append(error(f"unknown internal action or function '{n.functor}'", n.span))
+            if isinstance(n, tuple):
+                stack.extend(n)
+                continue
+            slots = getattr(type(n), "__slots__", None)
+            if not slots or isinstance(n, (str, int, float)) or n is None:
+                continue
+            for name in slots:
+                if name not in ("span", "included"):
+                    stack.append(getattr(n, name, None))
+
+    # ------------------------------------------------------------ plans
+
+    def plan(self, p: ast.Plan, index: int | None, block_ns: str | None = None) -> Plan:
+        """Compile one plan."""
+        return self.plan_with_scope(p, {}, index, block_ns)
+
+    def plan_with_scope(self, p: ast.Plan, scope: dict[str, Any], index: int | None = None,
+                        block_ns: str | None = None) -> Plan:
+        """Compile one plan; ``scope`` presets variable values (plan terms built at run time)."""
+        self.check_calls(p)
+        trig = p.trigger
+        pattern = to_runtime(trig.literal, scope, block_ns, formula=True)
+        context = None
+        if p.context is not None:
+            context = to_runtime(p.context, scope, block_ns, formula=True)
+        body = self.body(p.body, scope, block_ns)
+        label = None
+        atomic = False
+        if p.label is not None:
+            label = to_runtime(p.label, scope)
+            if type(label) is Struct:
+                atomic = any(type(a) is Struct and a.functor == "atomic" for a in label.annots)
+        plan = Plan(trig.op, trig.type, pattern, context, body, label, index, p, p.span, atomic,
+                    file=self.file, scope=scope)
+        plan.context_fn = compile_context(context)
+        return plan
+
+    def body(self, body: ast.Body, scope: Scope, block_ns: str | None) -> Node | None:
+        """Compile a body to linked steps."""
+        out: list[Any] = []
+        for f in body.formulas:
+            self._formula(f, scope, block_ns, out)
+        return link(out)
+
+    def _formula(self, f: Any, scope: Scope, ns: str | None, out: list[Any]) -> None:
+        tf = type(f)
+        if tf is ast.Body:
+            for g in f.formulas:
+                self._formula(g, scope, ns, out)
+            return
+        if tf is ast.If:
+            branches = [(to_runtime(c, scope, ns, formula=True), self.body(b, scope, ns)) for c, b in f.branches]
+            else_body = self.body(f.else_body, scope, ns) if f.else_body is not None else None
+            out.append(st.If(None, f.span, branches, else_body))
+            return
+        if tf is ast.While:
+            out.append(st.While(None, f.span, to_runtime(f.condition, scope, ns, formula=True),
+                                self.body(f.body, scope, ns)))
+            return
+        if tf is ast.For:
+            out.append(st.For(None, f.span, to_runtime(f.condition, scope, ns, formula=True),
+                              self.body(f.body, scope, ns)))
+            return
+        if tf is ast.Fork:
+            out.append(st.Fork(None, f.span, f.op, [self.body(b, scope, ns) for b in f.branches]))
+            return
+        if tf is not ast.BodyLiteral:
+            raise TypeError(f"unknown body formula {f!r}")
+        op = f.op
+        if op == "" and type(f.term) is ast.Literal and not is_call(f.term):
+            term = to_runtime(f.term, scope, ns, formula=True)
+        else:
+            term = to_runtime(f.term, scope, ns, formula=op not in ("",))
+        span = f.span
+        if op == "!":
+            out.append(st.Achieve(term, span))
+        elif op == "!!":
+            out.append(st.Spawn(term, span))
+        elif op == "?":
+            out.append(st.Test(term, span))
+        elif op in ("+", "+<"):
+            if type(term) is CodeTerm:
+                out.append(st.AddPlan(term, span))
+            else:
+                out.append(st.AddBelief(term, span))
+        elif op == "+>":
+            out.append(st.AddBelief(term, span, at_end=True))
+        elif op == "++":
+            out.append(st.AddBelief(term, span, new_focus=True))
+        elif op == "-":
+            out.append(st.DelBelief(term, span))
+        elif op == "--":
+            out.append(st.DelBelief(term, span, new_focus=True))
+        elif op == "-+":
+            out.append(st.DelAddBelief(term, span))
+        elif type(term) is Call:
+            fn = INTERNAL_ACTIONS.get(term.name)
+            if fn is None:
+                fn = _unknown_ia(term.name)
+            out.append(st.InternalAction(term, span, term.name, term.args, fn))
+        elif type(term) is Struct:
+            out.append(st.Action(term, span))
+        elif isinstance(term, (Var, AnnotVar)):
+            out.append(st.VarFormula(term, span))
+        else:
+            out.append(st.Constraint(term, span))
+
+    # ------------------------------------------------------------ program
+
+    def program(self, program: ast.Program, first_index: int = 0) -> Loaded:
+        """Compile a whole program (includes inlined, namespace blocks applied)."""
+        loaded = Loaded()
+        self._items(program.items, loaded, None, [first_index])
+        loaded.diagnostics = self.diagnostics
+        return loaded
+
+    def _items(self, items: tuple[Any, ...], loaded: Loaded, ns: str | None, counter: list[int]) -> None:
+        for item in items:
+            ti = type(item)
+            if ti is ast.Belief:
+                self.check_calls(item)
+                lit = apply(to_runtime(item.literal, {}, ns, formula=True), {})
+                loaded.beliefs.append(_with_self_source(lit))
+            elif ti is ast.Rule:
+                self.check_calls(item)
+                scope: Scope = {}
+                head = to_runtime(item.head, scope, ns, formula=True)
+                body = to_runtime(item.body, scope, ns, formula=True)
+                loaded.beliefs.append(Rule(_with_self_source(head), body))
+            elif ti is ast.InitialGoal:
+                self.check_calls(item)
+                lit = apply(to_runtime(item.literal, {}, ns, formula=True), {})
+                loaded.goals.append((_with_self_source(lit), item.op))
+            elif ti is ast.Plan:
+                loaded.plans.append(self.plan(item, counter[0], ns))
+                counter[0] += 1
+            elif ti is ast.Directive:
+                if item.name == "include" and item.included is not None:
+                    inner = Compiler(item.included.file)
+                    inner.diagnostics = self.diagnostics
+                    inner._items(item.included.items, loaded, ns, counter)
+            elif ti is ast.DirectiveBlock:
+                inner_ns = ns
+                if item.name == "namespace" and item.args:
+                    arg = item.args[0]
+                    if type(arg) is ast.Literal:
+                        inner_ns = arg.functor
+                self._items(item.items, loaded, inner_ns, counter)
+
+
+def _with_self_source(lit: Term) -> Term:
+    if type(lit) is not Struct:
+        return lit
+    for a in lit.annots:
+        if type(a) is Struct and a.functor == "source":
+            return lit
+    return lit.with_annots(add_annot(lit.annots, _SOURCE_SELF), lit.atail)
+
+
+def _unknown_ia(name: str) -> Any:
+    def fail(ctx: Any, *args: Term) -> bool:
+        from apxform.interpreter.solve import IAError
+
+        raise IAError(f"unknown internal action {name}")
+
+    return fail
+
+
+def load_program(program: ast.Program, first_index: int = 0) -> Loaded:
+    """Compile ``program``; raises ``DiagnosticError`` on unknown internal actions."""
+    compiler = Compiler(program.file)
+    loaded = compiler.program(program, first_index)
+    errors = [d for d in loaded.diagnostics if d.severity == "error"]
+    if errors:
+        raise DiagnosticError(errors)
+    return loaded
+
+
+# ---------------------------------------------------------------- fast contexts
+
+_NUM_OPS = {"<", "<=", ">", ">=", "==", "\\=="}
+
+
+def compile_context(ctx: Term) -> Any:
+    """A Python closure for contexts made only of numeric comparisons of bound values.
+
+    ``N < L`` or ``X > 0 & X < 10`` need no solver; anything else returns None
+    (the solver is used). The closure gives the same answer as the solver when
+    both sides are numbers, and defers to the solver otherwise.
+    """
+    if ctx is None:
+        return None
+    checks: list[tuple[str, Term, Term]] = []
+    stack = [ctx]
+    while stack:
+        t = stack.pop()
+        if type(t) is Expr and t.op == "&":
+            stack.append(t.right)
+            stack.append(t.left)
+            continue
+        if type(t) is Expr and t.op in _NUM_OPS and _simple(t.left) and _simple(t.right):
+            checks.append((t.op, t.left, t.right))
+            continue
+        return None
+    checks.reverse()
+    from apxform.interpreter.solve import first_solution
+    from apxform.interpreter.unify import CONTEXT, deref, evaluate
+
+    def run(b: dict) -> bool:
+        for op, left, right in checks:
+            x = deref(left, b) if type(left) is not float else left
+            y = deref(right, b) if type(right) is not float else right
+            if type(x) is not float or type(y) is not float:
+                x2, y2 = _number(x, b, evaluate), _number(y, b, evaluate)
+                if x2 is None or y2 is None:
+                    return first_solution(CONTEXT.agent, ctx, b, [])
+                x, y = x2, y2
+            if op == "<":
+                ok = x < y
+            elif op == "<=":
+                ok = x <= y
+            elif op == ">":
+                ok = x > y
+            elif op == ">=":
+                ok = x >= y
+            elif op == "==":
+                ok = x == y or (x != x and y != y)
+            else:
+                ok = not (x == y or (x != x and y != y))
+            if not ok:
+                return False
+        return True
+
+    return run
+
+
+def _number(x: Term, b: dict, evaluate: Any) -> float | None:
+    if type(x) is float:
+        return x
+    if type(x) is Expr:
+        try:
+            return evaluate(x, b)
+        except Exception:
+            return None
+    return None
+
+
+def _simple(t: Term) -> bool:
+    if type(t) is float or type(t) is Var:
+        return True
+    if type(t) is Expr and t.op in ("+", "-", "*", "/") and t.right is not None:
+        return _simple(t.left) and _simple(t.right)
+    return False
