@@ -170,7 +170,8 @@ class _Builder:
                 trigger = x
             elif type(x) is Literal or type(x) is Var:
                 label = x
-        return Plan(trigger, context, body, label, goal, subplans, span=self._span(c[0], c[-1]))  # type: ignore[arg-type]
+        end = c[-1][-1] if type(c[-1]) is _Tag else c[-1]  # a tag's last value has a span
+        return Plan(trigger, context, body, label, goal, subplans, span=self._span(c[0], end))  # type: ignore[arg-type]
 
     def label(self, c: list) -> Literal | Var:
         if type(c[1]) is Var:
@@ -207,7 +208,7 @@ class _Builder:
         return _Tag(("body", body))
 
     def subplans(self, c: list) -> _Tag:
-        return _Tag(("subplans", tuple(c[1:-1])))
+        return _Tag(("subplans", tuple(c[1:-1]), c[-1]))
 
     # ------------------------------------------------------------ bodies
 
@@ -482,8 +483,8 @@ def _acceptable(exc: UnexpectedInput, fallback: set[str]) -> set[str]:
             parser = InteractiveParser(None, state, _NoLexer())
         if parser is not None:
             return set(parser.accepts())
-    except Exception:  # noqa: BLE001 - best effort: a worse message, never a crash
-        pass
+    except Exception:  # noqa: BLE001, S110 - best effort: a worse message, never a crash
+        return fallback
     return fallback
 
 

@@ -268,10 +268,10 @@ def _code_body(b: Body) -> str:
     if _is_belief_update(first) and len(texts) == 1:
         # `{ +b }` is a trigger; a body of just `+b` needs the `;`
         return "{ " + texts[0] + "; }"
-    if type(first) is Fork and _is_belief_update(first.branches[0].formulas[0]) and len(
-            first.branches[0].formulas) == 1:
+    lead = first.branches[0].formulas if type(first) is Fork else ()
+    if len(lead) == 1 and _is_belief_update(lead[0]):
         rest = f" {first.op} ".join(_branch(x) for x in first.branches[1:])
-        texts[0] = f"({_formula(first.branches[0].formulas[0])}) {first.op} {rest}"
+        texts[0] = f"({_formula(lead[0])}) {first.op} {rest}"  # type: ignore[union-attr]
     return "{ " + "; ".join(texts) + " }"
 
 

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import pytest
 from hypothesis import assume, given
+from syntax_strategies import all_terms, bodies, formulas, plans, programs
 
 from apxform.syntax.ast import Body, Literal
 from apxform.syntax.parser import parse_body, parse_program, parse_term
 from apxform.syntax.printer import print_item, print_program, print_term
-from syntax_strategies import all_terms, bodies, formulas, plans, programs
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = sorted((ROOT / "tests" / "syntax" / "corpus").glob("*.asl"))
