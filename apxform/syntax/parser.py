@@ -483,7 +483,7 @@ def _acceptable(exc: UnexpectedInput, fallback: set[str]) -> set[str]:
             parser = InteractiveParser(None, state, _NoLexer())
         if parser is not None:
             return set(parser.accepts())
-    except Exception:  # noqa: BLE001, S110 - best effort: a worse message, never a crash
+    except Exception:  # noqa: BLE001 - best effort: a worse message, never a crash
         return fallback
     return fallback
 
