@@ -1,6 +1,6 @@
 """Clocks: a deterministic virtual clock (default) and the wall clock for real vehicles.
 
-The virtual clock starts at :data:`EPOCH_MS`, 2020-06-01T12:00:00Z, so
+The virtual clock starts at :data:`EPOCH_MS`, 2021-06-01T12:00:00Z, so
 ``system.time``, ``.time`` and ``.date`` give the same answers on every run.
 It moves only when the interpreter jumps it (every intention of every agent
 waits) or when a caller advances it.
@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import time
 
-EPOCH_MS = 1591012800000.0
-"""2020-06-01T12:00:00Z in milliseconds since 1970."""
+EPOCH_MS = 1622548800000.0
+"""2021-06-01T12:00:00Z in milliseconds since 1970."""
 
 
 class VirtualClock:

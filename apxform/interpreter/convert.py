@@ -103,9 +103,11 @@ def to_runtime(t: ast.Term, scope: Scope, block_ns: str | None = None, formula: 
     if kind is not None:
         names = code_variables(t)
         subst: dict[str, Term] = {}
-        for name in names:
-            if name in scope:
-                subst[name] = scope[name]
+        # the term's variables are the enclosing code's variables (Jason)
+        for name in sorted(names):
+            if name not in scope:
+                scope[name] = Var(name)
+            subst[name] = scope[name]
         return CodeTerm(kind, t, subst)
     raise TypeError(f"cannot convert {t!r}")
 

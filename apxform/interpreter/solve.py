@@ -239,8 +239,19 @@ def _literal_alternatives(agent: Any, g: Struct, rest: Cont, b: dict, trail: lis
                     break
             if ok:
                 if g.annots or g.atail is not None:
-                    for _ in iter_annots(g.annots, g.atail, fact.annots, b, trail):
+                    # each way the annotations match is a solution; the solver undoes to
+                    # ``mark`` between solutions, so replay the argument bindings too
+                    m2 = len(trail)
+                    ways = [[(v, b[v]) for v in trail[m2:]]
+                            for _ in iter_annots(g.annots, g.atail, fact.annots, b, trail)]
+                    arg_bindings = [(v, b[v]) for v in trail[mark:m2]]
+                    undo(b, trail, mark)
+                    for way in ways:
+                        for v, value in arg_bindings + way:
+                            b[v] = value
+                            trail.append(v)
                         yield rest
+                        undo(b, trail, mark)
                 else:
                     yield rest
             undo(b, trail, mark)

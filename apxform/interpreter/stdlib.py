@@ -592,7 +592,7 @@ register(".atom", lambda ctx, t: type(t) is Struct and not t.args and not t.anno
 register(".number", lambda ctx, t: type(t) is float)
 register(".string", lambda ctx, t: type(t) is str)
 register(".list", lambda ctx, t: _is_list(t))
-register(".structure", lambda ctx, t: type(t) is Struct or _is_list(t))
+register(".structure", lambda ctx, t: (type(t) is Struct and (t.args or t.annots or t.neg)) or _is_list(t))
 register(".literal", lambda ctx, t: type(t) is Struct)
 register(".ground", lambda ctx, t: _ground(t))
 register(".var", lambda ctx, t: isinstance(t, Var))

@@ -175,7 +175,8 @@ class Expr:
         self.op = op
         self.left = left
         self.right = right
-        self.ground = is_ground(left) and (right is None or is_ground(right))
+        # never "ground": apply must visit it to evaluate arithmetic
+        self.ground = False
 
     def __repr__(self) -> str:
         return format_term(self)
@@ -189,7 +190,7 @@ class Call:
     def __init__(self, name: str, args: tuple[Term, ...] = ()) -> None:
         self.name = name
         self.args = args
-        self.ground = all(is_ground(a) for a in args)
+        self.ground = False
 
     def __repr__(self) -> str:
         return format_term(self)

@@ -102,6 +102,14 @@ def unify(t1: Term, t2: Term, b: Bindings, trail: list[Var]) -> bool:
             tt2 = type(t2)
         if t1 is t2:
             return True
+        if tt1 is Expr or tt1 is Call:
+            n = _try_eval(t1, b)
+            if n is not None:
+                t1, tt1 = n, float
+        if tt2 is Expr or tt2 is Call:
+            n = _try_eval(t2, b)
+            if n is not None:
+                t2, tt2 = n, float
         if tt1 is AnnotVar:
             # unbound X[annots]: the other side must carry the annotations; X takes it whole
             if tt2 is Var or tt2 is FreshVar:
@@ -128,6 +136,11 @@ def unify(t1: Term, t2: Term, b: Bindings, trail: list[Var]) -> bool:
             trail.append(t2.var)
             return True
         if tt1 is Var or tt1 is FreshVar:
+            if tt1 is Var and tt2 is Var and t2.name > t1.name:
+                # two code variables: the one with the smaller name stays (Jason's order)
+                b[t2] = t1
+                trail.append(t2)
+                return True
             b[t1] = t2
             trail.append(t1)
             return True
@@ -135,14 +148,6 @@ def unify(t1: Term, t2: Term, b: Bindings, trail: list[Var]) -> bool:
             b[t2] = t1
             trail.append(t2)
             return True
-        if tt1 is Expr or tt1 is Call:
-            n = _try_eval(t1, b)
-            if n is not None:
-                t1, tt1 = n, float
-        if tt2 is Expr or tt2 is Call:
-            n = _try_eval(t2, b)
-            if n is not None:
-                t2, tt2 = n, float
         if tt1 is float:
             return tt2 is float and (t1 == t2 or (t1 != t1 and t2 != t2))
         if tt1 is str:
@@ -239,6 +244,10 @@ def iter_annots(
         undo(b, trail, mark)
         return
     n = len(pattern)
+    if ptail is not None:
+        # with a tail variable Jason matches once: each annotation takes its first match
+        yield from _annots_with_tail(pattern, ptail, data, b, trail)
+        return
     used = [False] * len(data)
     # explicit stack of (pattern index, next data index to try, trail mark)
     stack: list[list[int]] = [[0, 0, len(trail)]]
@@ -274,6 +283,28 @@ def iter_annots(
                 yield None
             undo(b, trail, m)
     return
+
+
+def _annots_with_tail(
+    pattern: tuple[Term, ...], ptail: Var, data: tuple[Term, ...], b: Bindings, trail: list[Var]
+) -> Iterator[None]:
+    mark = len(trail)
+    used = [False] * len(data)
+    for p in pattern:
+        for i, d in enumerate(data):
+            if used[i]:
+                continue
+            m = len(trail)
+            if unify(p, d, b, trail):
+                used[i] = True
+                break
+            undo(b, trail, m)
+        else:
+            undo(b, trail, mark)
+            return
+    if unify(ptail, make_list([d for d, u in zip(data, used) if not u]), b, trail):
+        yield None
+    undo(b, trail, mark)
 
 
 # ---------------------------------------------------------------- substitution
