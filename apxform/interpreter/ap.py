@@ -44,6 +44,7 @@ from apxform.interpreter.cycle import (
 )
 from apxform.interpreter.plans import Plan
 from apxform.interpreter.solve import first_solution
+from apxform.interpreter.stdlib import stamp_ms
 from apxform.interpreter.terms import (
     AnnotVar,
     Call,
@@ -60,8 +61,6 @@ from apxform.interpreter.unify import apply, unify
 
 AP_FAILED = "ap_failed"
 """The ``NoOption`` reason of a deliberation whose reveal failed."""
-
-DAY_MS = 86_400_000.0
 
 _AP = Struct("ap")
 _NOT_BELIEFS = frozenset({"true", "false"})
@@ -191,9 +190,8 @@ class DirectSelection(OptionSelection):
         """One AP literal's turn: reveal it if missing. A NoOption when the reveal failed."""
         target = apply(literal.literal, theta)
         if self.options.expiry == "time":
-            if is_updated(agent, target, literal.lifetime, agent.now()):
+            if check_freshness(agent, target, literal.lifetime):
                 return None
-            remove_outdated(agent, target)
         else:
             key = literal_key(target)
             if key in seen:
@@ -377,23 +375,6 @@ def literal_key(term: Term) -> str:
     return format_term(number(term))
 
 
-def stamp_age(stamp: Struct, now: float) -> float | None:
-    """How old an ``lu`` stamp is at ``now`` (ms); None when it is not a stamp.
-
-    ``lu(Ms)`` is epoch milliseconds; ``lu(H,M,S)`` and ``lu(H,M,S,MS)`` are a time
-    of day (UTC, as ``.time``), standing for the most recent past instant with that time.
-    """
-    args = stamp.args
-    if not all(type(a) is float for a in args):
-        return None
-    if len(args) == 1:
-        return now - args[0]
-    if len(args) in (3, 4):
-        of_day = ((args[0] * 60 + args[1]) * 60 + args[2]) * 1000 + (args[3] if len(args) == 4 else 0)
-        return (now % DAY_MS - of_day) % DAY_MS
-    return None
-
-
 def _copies(agent: Agent, target: Struct) -> list[Struct]:
     """The facts of the belief base that ``target`` (a query) unifies with."""
     out = []
@@ -408,21 +389,27 @@ def _fresh(fact: Struct, lifetime: float, now: float) -> bool:
         return True
     for annot in fact.annots:
         if type(annot) is Struct and annot.functor == "lu":
-            age = stamp_age(annot, now)
-            if age is not None and age <= lifetime:
+            stamp = stamp_ms(annot, now)
+            if stamp is not None and now - stamp <= lifetime:
                 return True
     return False
 
 
-def is_updated(agent: Agent, target: Struct, lifetime: float, now: float) -> bool:
-    """§1 *updated*: a copy unifying with ``target`` is present and, if timed, recently stamped."""
-    return any(_fresh(fact, lifetime, now) for fact in _copies(agent, target))
+def check_freshness(agent: Agent, target: Struct, lifetime: float) -> bool:
+    """§1 *updated*: a copy unifying with ``target`` is present and, if timed, recently stamped.
 
-
-def remove_outdated(agent: Agent, target: Struct) -> None:
-    """Remove the copies of a missing literal, without events (§1), before revealing it."""
+    Every outdated copy the check finds is removed, without events, as the
+    original Java ``isUpdated`` does: a context never uses an outdated copy, and
+    a reveal that perceives nothing leaves the literal missing.
+    """
+    now = agent.now()
+    updated = False
     for fact in _copies(agent, target):
-        agent.bb.remove_fact(fact)
+        if _fresh(fact, lifetime, now):
+            updated = True
+        else:
+            agent.bb.remove_fact(fact)
+    return updated
 
 
 def _ap_plan_state(agent: Agent, request: Struct, event: Event) -> bool | None:
