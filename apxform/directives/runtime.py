@@ -45,14 +45,16 @@ _PORTABLE = {
 """,
 }
 
-# A belief is updated when a copy is known and, with a lifetime T > 0, its lu stamp
+# ``ap_copy`` queries B with one more annotation (Jason has no ``B[lu(S)]`` for a
+# variable B). A belief is updated when a copy is known and, with a lifetime T > 0, its lu stamp
 # is at most T ms old. A time-of-day stamp is the most recent past instant with that
 # time: the age is taken modulo one day, so a stamp from before midnight still works.
 _PORTABLE_RULES = """
 ap_updated(B, 0) :- B.
-ap_updated(B, T) :- T > 0 & B[lu(S)] & system.time - S <= T.
-ap_updated(B, T) :- T > 0 & B[lu(H, M, S)] & ap_age(H, M, S, 0, Age) & Age <= T.
-ap_updated(B, T) :- T > 0 & B[lu(H, M, S, Ms)] & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S, Ms)) & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_copy(B, Stamp) :- B =.. [NS, F, Args, Annots] & C =.. [NS, F, Args, [Stamp | Annots]] & C.
 ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) &
     Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms
            + 86400000) mod 86400000.

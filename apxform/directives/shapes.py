@@ -405,34 +405,19 @@ class GoalBuilder:
                     trigger_annots = (AP, label, Literal("rv", (done,)))
 
             instance = self._instantiation(goal_plan)
-            # threaded reveals cannot sit in a relevance ``for`` (its bindings do not
-            # survive it), so such a plan is entered by its own trigger, with a fallback
-            by_trigger = threaded and bool(reveals) and instance.trigger is not None
-            args = instance.trigger.args if by_trigger else None
-            own = instance.trigger.annots if by_trigger else ()
 
-            def post(
-                final: Term | None,
-                label: Literal = label,
-                args: tuple[Term, ...] | None = args,
-                own: tuple[Term, ...] = own,
-            ) -> BodyFormula:
+            def post(final: Term | None, label: Literal = label) -> BodyFormula:
                 annots: tuple[Term, ...] = (RP, label)
                 if final is not None:
                     annots += (Literal("rv", (final,)),)
-                return self._post(self.goal(annots + own, self.tail, args))
+                return self._post(self.goal(annots, self.tail))
 
-            if by_trigger:
-                body = self._sequence(reveals, post, done)
-                trigger = self.goal(trigger_annots + own, self.tail, args)
-                steps.append(Plan(self._trigger(trigger), body=Body(tuple(body))))
-                fallback = self._sequence([], lambda final: post(final, args=None, own=()), done)
-                trigger = self.goal(trigger_annots, self.tail)
-                steps.append(Plan(self._trigger(trigger), body=Body(tuple(fallback))))
+            if threaded and reveals and instance.guard is not None:
+                body = self._if_guard(instance.guard, reveals, post, done)
             else:
                 body = self._guarded(reveals, self._sequence(reveals, post, done))
-                trigger = self.goal(trigger_annots, self.tail)
-                steps.append(Plan(self._trigger(trigger), body=Body(tuple(body))))
+            trigger = self.goal(trigger_annots, self.tail)
+            steps.append(Plan(self._trigger(trigger), body=Body(tuple(body))))
             users.append((self._user_plan(goal_plan, (RP, label)), goal_plan.index))
             if number < count:
                 chain_annots: tuple[Term, ...] = (RP, label)
@@ -448,6 +433,22 @@ class GoalBuilder:
                 users.append((chain, None))
         shape.plans.extend((step, None) for step in steps)
         shape.plans.extend(users)
+
+    def _if_guard(
+        self,
+        guard: Term,
+        reveals: list[_Reveal],
+        post: Callable[[Term | None], BodyFormula],
+        done: Term | None,
+    ) -> list[BodyFormula]:
+        """Threaded reveals of a non-general plan, behind an ``if`` on its relevance.
+
+        The revealed set must survive the relevance test, which a ``for`` would
+        undo. The price (docs/approaches.md, known limits): a free variable of the
+        event that the plan's trigger binds stays bound for the later plans.
+        """
+        inner = self._sequence(reveals, post, done)
+        return [If(((guard, Body(tuple(inner))),), Body((post(done),)))]
 
     def _bare_entry(self) -> Plan:
         """``+!g(V)[source(S)|T] : not .member(ap,T) & not .member(rp,T) <- !g(V)[ap,...,source(S)|T].``"""
