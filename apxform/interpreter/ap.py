@@ -39,6 +39,7 @@ from apxform.interpreter.cycle import (
     NoOption,
     Option,
     OptionSelection,
+    Selection,
     SubGoal,
     SubGoalResult,
 )
@@ -103,7 +104,7 @@ class DirectSelection(OptionSelection):
 
     # ------------------------------------------------------------ the step
 
-    def select(self, agent: Agent, event: Event):  # noqa: ANN201 - a cycle Selection
+    def select(self, agent: Agent, event: Event) -> Selection:
         """Deliberate about ``event``: plain Jason unless a relevant plan has AP literals."""
         plans = agent.pl.candidates(event.op, event.type, event.literal)
         relevant: list[tuple[Plan, dict, PlanAP | None]] = []

@@ -472,10 +472,11 @@ class Agent:
         im = IntendedMeans(plan, option.unif, event.op, event.type, event.literal)
         if event.target is not None or (event.op == "-" and event.type == "achieve"):
             im.handles = event.target
-        if plan.index is not None:
+        if plan.index is not None and self.trace is not None:
             self.record("plan", format_event(event.op, event.type, event.literal), plan.index,
                         plan.label_name)
-        if event.op == "+" and event.type == "test" and type(event.literal) is Struct:
+        if self.trace is not None and event.op == "+" and event.type == "test" \
+                and type(event.literal) is Struct:
             lit = event.literal
             kept = tuple(a for a in lit.annots if not _is_ap(a))
             if len(kept) != len(lit.annots):
@@ -703,7 +704,8 @@ class Agent:
     ) -> None:
         """generateGoalDeletion: post ``-!g`` for the nearest goal with a handler, else drop."""
         annots = _failure_annots(error, msg, extra, body, span)
-        self.record("failure", _failure_text(event, intn, error))
+        if self.trace is not None:
+            self.record("failure", _failure_text(event, intn, error))
         if event is not None and event.op == "+" and event.type == "achieve":
             lit = event.literal
             if self.pl.has_candidates("-", "achieve", lit):

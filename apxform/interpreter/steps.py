@@ -117,12 +117,31 @@ def delete_belief(ag: Agent, lit: Term) -> Struct | None:
     """Remove ``lit``'s annotations from the first belief it matches; the event literal or None."""
     if type(lit) is not Struct:
         return None
+    if _anonymous_args(lit):
+        # -+b(X): the first fact of the predicate that has the annotations
+        for e in ag.bb.candidates(lit.key):
+            if type(e) is Struct and all(any(_same(a, x) for x in e.annots) for a in lit.annots):
+                return ag.bb.remove_annots(e.with_annots(lit.annots))
+        return None
     b: dict = {}
     if not first_solution(ag, lit, b, []):
         return None
     inst = apply(lit, b)
     removed = ag.bb.remove_annots(inst)
     return removed
+
+
+def _anonymous_args(lit: Struct) -> bool:
+    from apxform.interpreter.terms import FreshVar
+
+    return all(type(a) is FreshVar for a in lit.args) and len({id(a) for a in lit.args}) == len(lit.args) \
+        and all(type(a) is Struct and a.ground for a in lit.annots)
+
+
+def _same(a: Term, b: Term) -> bool:
+    from apxform.interpreter.terms import term_equal
+
+    return term_equal(a, b)
 
 
 class DelAddBelief(Step):
@@ -159,7 +178,8 @@ class Action(Step):
 
     def run(self, ag: Agent, intn: Intention, im: IntendedMeans, node: Node) -> None:
         lit = apply(self.term, im.unif)
-        ag.record("action", format_term(lit))
+        if ag.trace is not None:
+            ag.record("action", format_term(lit))
         if ag.env is None:
             self.fail(ag, intn, im, "action_failed", "no environment")
             return
