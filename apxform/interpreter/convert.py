@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from apxform.interpreter.terms import (
     NIL,
+    AnnotVar,
     Call,
     CodeTerm,
-    AnnotVar,
     Cons,
     Expr,
     Struct,

@@ -61,7 +61,7 @@ class StopMAS(Exception):
 class Event:
     """A triggering event: ``op`` is ``+``/``-``/``^``, ``type`` achieve/test/belief."""
 
-    __slots__ = ("op", "type", "literal", "intention", "target", "resume")
+    __slots__ = ("intention", "literal", "op", "resume", "target", "type")
 
     def __init__(self, op: str, type_: str, literal: Term, intention: Intention | None = None,
                  target: Any = None) -> None:
@@ -91,8 +91,18 @@ NOT_HANDLER = object()
 class IntendedMeans:
     """A plan instance on an intention: its unifier and the nodes still to run."""
 
-    __slots__ = ("plan", "unif", "cont", "op", "type", "literal", "waiting", "handles",
-                 "deliberation", "fork")
+    __slots__ = (
+        "cont",
+        "deliberation",
+        "fork",
+        "handles",
+        "literal",
+        "op",
+        "plan",
+        "type",
+        "unif",
+        "waiting",
+    )
 
     def __init__(self, plan: Plan, unif: dict, op: str, type_: str, literal: Term) -> None:
         self.plan = plan
@@ -116,8 +126,19 @@ class Intention:
 
     _ids = count(1)
 
-    __slots__ = ("id", "stack", "wait", "alive", "suspended", "parked", "atomic",
-                 "fork_parent", "fork_children", "fork_op", "to_drop")
+    __slots__ = (
+        "alive",
+        "atomic",
+        "fork_children",
+        "fork_op",
+        "fork_parent",
+        "id",
+        "parked",
+        "stack",
+        "suspended",
+        "to_drop",
+        "wait",
+    )
 
     def __init__(self) -> None:
         self.id = next(Intention._ids)
@@ -334,7 +355,7 @@ class Agent:
 
     def _check_event_waits(self, event: Event) -> None:
         for entry in list(self.event_waits):
-            (op, type_, pattern), intn, deadline, token = entry
+            (op, type_, pattern), intn, _, _ = entry
             if op != event.op or type_ != event.type or not intn.alive:
                 continue
             im = intn.stack[-1]

@@ -291,9 +291,9 @@ def compile_context(ctx: Term) -> Any:
             elif op == ">=":
                 ok = x >= y
             elif op == "==":
-                ok = x == y or (x != x and y != y)
+                ok = x == y or (x != x and y != y)  # noqa: PLR0124
             else:
-                ok = not (x == y or (x != x and y != y))
+                ok = not (x == y or (x != x and y != y))  # noqa: PLR0124
             if not ok:
                 return False
         return True
@@ -305,9 +305,11 @@ def _number(x: Term, b: dict, evaluate: Any) -> float | None:
     if type(x) is float:
         return x
     if type(x) is Expr:
+        from apxform.interpreter.unify import EvalError
+
         try:
             return evaluate(x, b)
-        except Exception:
+        except EvalError:
             return None
     return None
 

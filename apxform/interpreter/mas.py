@@ -184,8 +184,8 @@ class Mas:
         elif msg.force == "achieve" and type(content) is Struct:
             ag.add_event(Event("+", "achieve", _add_source(content, sender)))
         elif msg.force == "unachieve" and type(content) is Struct:
-            from apxform.interpreter.stdlib import drop_intention
             from apxform.interpreter.solve import IAContext
+            from apxform.interpreter.stdlib import drop_intention
 
             drop_intention(IAContext(ag, {}, []), content)
         elif msg.force in ("askOne", "askAll", "tellHow"):

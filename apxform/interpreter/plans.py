@@ -17,7 +17,7 @@ from apxform.syntax import ast
 class Node:
     """One body formula (``step``) and the formula after it."""
 
-    __slots__ = ("step", "next")
+    __slots__ = ("next", "step")
 
     def __init__(self, step: Any, next: Node | None = None) -> None:
         self.step = step

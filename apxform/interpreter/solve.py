@@ -59,7 +59,7 @@ class IAError(Exception):
 class IAContext:
     """What an internal action sees: its agent, the unifier, the trail, the intention."""
 
-    __slots__ = ("agent", "b", "trail", "intention", "im", "goal")
+    __slots__ = ("agent", "b", "goal", "im", "intention", "trail")
 
     def __init__(self, agent: Any, b: dict, trail: list, intention: Any = None, im: Any = None,
                  goal: Any = None) -> None:
@@ -340,5 +340,14 @@ def all_solutions(agent: Any, goal: Term, template: Term, b: dict, intention: An
     return out
 
 
-__all__ = ["IAContext", "IAError", "INTERNAL_ACTIONS", "Rule", "all_solutions", "first_solution",
-           "holds", "rename", "solve"]
+__all__ = [
+    "INTERNAL_ACTIONS",
+    "IAContext",
+    "IAError",
+    "Rule",
+    "all_solutions",
+    "first_solution",
+    "holds",
+    "rename",
+    "solve",
+]

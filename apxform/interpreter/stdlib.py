@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Iterator
-from datetime import datetime, timedelta, timezone
+from datetime import UTC, datetime, timedelta
 from typing import Any
 
 from apxform.interpreter.solve import INTERNAL_ACTIONS, IAContext, IAError, all_solutions, solve
@@ -180,7 +180,7 @@ def my_name(ctx: IAContext, n: Term) -> bool:
 def _now_dt(ctx: IAContext | None = None) -> datetime:
     ag = ctx.agent if ctx is not None else CONTEXT.agent
     ms = ag.now() if ag is not None else 0.0
-    return datetime.fromtimestamp(ms / 1000.0, tz=timezone.utc)
+    return datetime.fromtimestamp(ms / 1000.0, tz=UTC)
 
 
 @internal_action(".time")
@@ -215,7 +215,7 @@ def stamp_ms(stamp: Struct, now: float) -> float | None:
     if len(args) in (3, 4):
         h, m, s = args[0], args[1], args[2]
         ms = args[3] if len(args) == 4 else 0.0
-        day = datetime.fromtimestamp(now / 1000.0, tz=timezone.utc).replace(
+        day = datetime.fromtimestamp(now / 1000.0, tz=UTC).replace(
             hour=0, minute=0, second=0, microsecond=0)
         t = day + timedelta(hours=h, minutes=m, seconds=s, milliseconds=ms)
         instant = t.timestamp() * 1000.0

@@ -20,7 +20,7 @@ from apxform.interpreter.unify import apply
 class Step:
     """Base of body steps: ``term`` is the formula (for ``code`` annotations), ``span`` its place."""
 
-    __slots__ = ("term", "span")
+    __slots__ = ("span", "term")
 
     def __init__(self, term: Term, span: Any = None) -> None:
         self.term = term
@@ -199,7 +199,7 @@ class Action(Step):
 class InternalAction(Step):
     """``.name(args)``: call the Python implementation."""
 
-    __slots__ = ("name", "args", "fn")
+    __slots__ = ("args", "fn", "name")
 
     def __init__(self, term: Term, span: Any, name: str, args: tuple[Term, ...], fn: Any) -> None:
         super().__init__(term, span)
@@ -256,7 +256,7 @@ class If(Step):
 class LoopFrame(Node):
     """A running ``while``/``for``: the loop step again, with its state."""
 
-    __slots__ = ("orig", "solutions", "i")
+    __slots__ = ("i", "orig", "solutions")
 
     def __init__(self, step: Any, orig: dict) -> None:
         super().__init__(step, None)
@@ -268,7 +268,7 @@ class LoopFrame(Node):
 class While(Step):
     """``while (c) {..}``: the condition is evaluated afresh before each iteration."""
 
-    __slots__ = ("cond", "body")
+    __slots__ = ("body", "cond")
 
     def __init__(self, term: Term, span: Any, cond: Term, body: Node | None) -> None:
         super().__init__(term, span)
@@ -290,7 +290,7 @@ class While(Step):
 class For(Step):
     """``for (c) {..}``: the body once per solution; the loop's bindings do not stay."""
 
-    __slots__ = ("cond", "body")
+    __slots__ = ("body", "cond")
 
     def __init__(self, term: Term, span: Any, cond: Term, body: Node | None) -> None:
         super().__init__(term, span)
@@ -319,7 +319,7 @@ class For(Step):
 class Fork(Step):
     """``|&|`` (wait for all branches) and ``|||`` (wait for the first, drop the others)."""
 
-    __slots__ = ("op", "branches")
+    __slots__ = ("branches", "op")
 
     def __init__(self, term: Term, span: Any, op: str, branches: list[Node | None]) -> None:
         super().__init__(term, span)

@@ -61,7 +61,7 @@ class AnnotVar:
     it unifies with a literal that has those annotations and binds ``var`` to it.
     """
 
-    __slots__ = ("var", "annots", "atail", "ground")
+    __slots__ = ("annots", "atail", "ground", "var")
 
     def __init__(self, var: Var, annots: tuple[Term, ...], atail: Var | None = None) -> None:
         self.var = var
@@ -81,7 +81,7 @@ class Struct:
     ground sub-terms without copying them.
     """
 
-    __slots__ = ("functor", "args", "annots", "neg", "ns", "atail", "ground")
+    __slots__ = ("annots", "args", "atail", "functor", "ground", "neg", "ns")
 
     def __init__(
         self,
@@ -146,7 +146,7 @@ NIL = Nil()
 class Cons:
     """A list cell ``[head|tail]``."""
 
-    __slots__ = ("head", "tail", "ground")
+    __slots__ = ("ground", "head", "tail")
 
     def __init__(self, head: Term, tail: Term) -> None:
         self.head = head
@@ -169,7 +169,7 @@ class Expr:
     relational: ``< <= > >= == \\== = =..``; logical: ``& |`` and unary ``not``.
     """
 
-    __slots__ = ("op", "left", "right", "ground")
+    __slots__ = ("ground", "left", "op", "right")
 
     def __init__(self, op: str, left: Term, right: Term = None) -> None:
         self.op = op
@@ -185,7 +185,7 @@ class Expr:
 class Call:
     """An internal action or function call used as a term: ``.count(b)``, ``math.pi``."""
 
-    __slots__ = ("name", "args", "ground")
+    __slots__ = ("args", "ground", "name")
 
     def __init__(self, name: str, args: tuple[Term, ...] = ()) -> None:
         self.name = name
@@ -206,7 +206,7 @@ class CodeTerm:
     (``[label, trigger, context, body]`` for a plan, ``[op+type, literal]`` for a trigger).
     """
 
-    __slots__ = ("kind", "ast", "subst", "ground", "_parts")
+    __slots__ = ("_parts", "ast", "ground", "kind", "subst")
 
     def __init__(self, kind: str, ast: Any, subst: dict[str, Term] | None = None) -> None:
         self.kind = kind
@@ -294,7 +294,7 @@ def compare(a: Term, b: Term) -> int:
     if ra != rb:
         return -1 if ra < rb else 1
     if ra == 1:
-        if a == b or (a != a and b != b):
+        if a == b or (a != a and b != b):  # noqa: PLR0124
             return 0
         return -1 if a < b else 1
     if ra == 2:
@@ -345,7 +345,7 @@ def term_equal(a: Term, b: Term) -> bool:
     """Structural identity (Jason's ``==``), annotations included; ``NaN == NaN``."""
     ta, tb = type(a), type(b)
     if ta is float and tb is float:
-        return a == b or (a != a and b != b)
+        return a == b or (a != a and b != b)  # noqa: PLR0124
     if ta is not tb:
         return (ta is Var or ta is FreshVar) and (tb is Var or tb is FreshVar) and a is b
     if ta is str:
@@ -421,7 +421,7 @@ def sort_annots(annots: list[Term] | tuple[Term, ...]) -> tuple[Term, ...]:
 
 def format_number(x: float) -> str:
     """A number as Jason prints it: integral values as longs, others as Java's Double.toString."""
-    if x != x:
+    if x != x:  # noqa: PLR0124
         return "NaN"
     if x in (math.inf, -math.inf):
         return "Infinity" if x > 0 else "-Infinity"

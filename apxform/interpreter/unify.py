@@ -149,7 +149,7 @@ def unify(t1: Term, t2: Term, b: Bindings, trail: list[Var]) -> bool:
             trail.append(t2)
             return True
         if tt1 is float:
-            return tt2 is float and (t1 == t2 or (t1 != t1 and t2 != t2))
+            return tt2 is float and (t1 == t2 or (t1 != t1 and t2 != t2))  # noqa: PLR0124
         if tt1 is str:
             return tt2 is str and t1 == t2
         if tt1 is Struct:
@@ -425,7 +425,7 @@ def evaluate(t: Term, b: Bindings) -> float:
 
 def _java_int(x: float) -> int:
     """Java's ``(int)`` cast of a double: truncate, saturate, NaN is 0."""
-    if x != x:
+    if x != x:  # noqa: PLR0124
         return 0
     if x >= 2147483647:
         return 2147483647
@@ -444,7 +444,7 @@ def arith(op: str, x: float, y: float) -> float:
         return x * y
     if op == "/":
         if y == 0:
-            if x == 0 or x != x:
+            if x == 0 or x != x:  # noqa: PLR0124
                 return math.nan
             return math.copysign(math.inf, x) * math.copysign(1.0, y)
         return x / y

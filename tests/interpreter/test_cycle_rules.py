@@ -5,7 +5,15 @@ from __future__ import annotations
 from collections.abc import Generator
 
 from apxform.interpreter.clock import EPOCH_MS, VirtualClock
-from apxform.interpreter.cycle import Agent, Event, NoOption, Option, OptionSelection, SubGoal, SubGoalResult
+from apxform.interpreter.cycle import (
+    Agent,
+    Event,
+    NoOption,
+    Option,
+    OptionSelection,
+    SubGoal,
+    SubGoalResult,
+)
 from apxform.interpreter.environment import Percept
 from apxform.interpreter.logging_env import LoggingEnvironment
 from apxform.interpreter.mas import Mas, Message
@@ -83,7 +91,7 @@ def test_same_focus_belief_plan_runs_before_next_formula() -> None:
 
 
 def test_tail_recursion_keeps_the_intention_shallow() -> None:
-    lines, mas = run("""
+    lines, _ = run("""
         !c(0).
         +!c(N) : N < 20000 <- !c(N + 1).
         +!c(N) <- .print(N).
