@@ -198,24 +198,21 @@ class GoalBuilder:
     def _instantiate(self, goal_plan: GoalPlan) -> _Instance:
         trigger = goal_plan.plan.trigger.literal
         assert isinstance(trigger, Literal)
-        general = _general_args(trigger) and not trigger.annots
+        mapping: dict[str, Term] = {}
+        general = _general_args(trigger)
         if general:
-            mapping = {
-                a.name: self.entry[i]
-                for i, a in enumerate(trigger.args)
-                if isinstance(a, Var) and not a.is_anonymous
-            }
-            return _Instance(mapping, {v.name for v in self.entry}, None, None)
+            # relevance binds the trigger's variables to the event's arguments
+            for position, arg in enumerate(trigger.args):
+                if isinstance(arg, Var) and not arg.is_anonymous:
+                    mapping[arg.name] = self.entry[position]
         reserved = {v.name for v in self.entry} | ({self.tail.name} if self.tail else set())
-        mapping = {
-            name: Var(self.fresh.new(name))
-            for name in var_names(goal_plan.plan)
-            if name in reserved
-        }
+        for name in var_names(goal_plan.plan):
+            if name not in mapping and name in reserved:
+                mapping[name] = Var(self.fresh.new(name))
         renamed = map_vars(strip_ap(trigger), lambda v: mapping.get(v.name, v))
         assert isinstance(renamed, Literal)
         guards: list[Term] = []
-        if not _general_args(trigger):
+        if not general:
             # plan side first: its annotations must be a subset of the event's, as in relevance
             guards.append(BinOp("=", self.goal((), args=renamed.args), self.goal(())))
         for annotation in renamed.annots:
@@ -223,8 +220,9 @@ class GoalBuilder:
                 raise UnsupportedAnnotation(trigger)
             guards.append(Literal(".member", (annotation, self.tail)))
         bound = set(var_names(renamed)) | {v.name for v in self.entry}
-        guard = guards[0] if len(guards) == 1 else _conj(guards)
-        return _Instance(mapping, bound, guard, renamed)
+        if not guards:
+            return _Instance(mapping, bound, None, None)
+        return _Instance(mapping, bound, _conj(guards), renamed)
 
     def _reveals(self, number: int, goal_plan: GoalPlan) -> list[_Reveal]:
         instance = self._instantiation(goal_plan)

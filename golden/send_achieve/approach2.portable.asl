@@ -1,5 +1,5 @@
 +!inspect(Area)[ap|Annots]
-   <- for (.member(source(Who), Annots)) { !update(damage(Area1, _), 3000)[ap] };
+   <- for (.member(source(Who), Annots)) { !update(damage(Area, _), 3000)[ap] };
       !inspect(Area)[rp|Annots].
 // The worker receives `.send(worker, achieve, inspect(Area))` from a boss agent:
 // the goal arrives as !inspect(Area)[source(boss)], without the ap annotation,

@@ -1,5 +1,5 @@
 +!inspect(Area)[ap, l_1|Annots]
-   <- for (.member(source(Who), Annots)) { !update(damage(Area1, _)[ap(3000)])[ap] };
+   <- for (.member(source(Who), Annots)) { !update(damage(Area, _)[ap(3000)])[ap] };
       !inspect(Area)[rp, l_1|Annots].
 +!inspect(Area)[ap, l_2|Annots] <- !inspect(Area)[rp, l_2|Annots].
 // The worker receives `.send(worker, achieve, inspect(Area))` from a boss agent:
