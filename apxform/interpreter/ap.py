@@ -15,8 +15,9 @@ order, ``θi`` the unifier of ``pi``'s trigger with ``e``):
 
 Choices where the contract is silent (docs/equivalence.md lists them):
 
-- an AP literal whose predicate has no ``+?b`` plan at all is a regular belief
-  (no freshness check, no removal), as the rewrite's warning says;
+- an AP literal to which no ``+?b[ap]`` plan is relevant acts as a regular
+  belief: no freshness check, no removal, no reveal (as the rewrite's warning
+  says for a predicate without AP plans);
 - an AP plan that is relevant but not applicable fails the reveal (Jason's
   ``?b`` fails the same way), and so the deliberating goal;
 - with ``context = one-by-one`` the early test runs after every AP literal's
@@ -190,6 +191,11 @@ class DirectSelection(OptionSelection):
     ) -> Generator[SubGoal, SubGoalResult, NoOption | None]:
         """One AP literal's turn: reveal it if missing. A NoOption when the reveal failed."""
         target = apply(literal.literal, theta)
+        request = agent.export(target, dict(theta))
+        request = request.with_annots(add_annot(request.annots, _AP), request.atail)
+        ap_plans = relevant_ap_plans(agent, request)
+        if not ap_plans:
+            return None  # no AP plan is relevant: a regular belief, revealing is a no-op
         if self.options.expiry == "time":
             if check_freshness(agent, target, literal.lifetime):
                 return None
@@ -198,12 +204,7 @@ class DirectSelection(OptionSelection):
             if key in seen:
                 return None
             seen.add(key)
-        request = agent.export(target, dict(theta))
-        request = request.with_annots(add_annot(request.annots, _AP), request.atail)
-        applicable = _ap_plan_state(agent, request, event)
-        if applicable is None:
-            return None  # no AP plan is relevant: revealing is a no-op
-        if not applicable:
+        if not any(OptionSelection.applicable(agent, p, dict(t), event.intention) for p, t in ap_plans):
             agent.record("failure", f"{format_term(request)} error(no_applicable)")
             return NoOption(AP_FAILED)
         result = yield SubGoal(request)
@@ -413,14 +414,11 @@ def check_freshness(agent: Agent, target: Struct, lifetime: float) -> bool:
     return updated
 
 
-def _ap_plan_state(agent: Agent, request: Struct, event: Event) -> bool | None:
-    """None: no AP plan is relevant to ``+?request``; else whether one is applicable now."""
-    relevant = False
+def relevant_ap_plans(agent: Agent, request: Struct) -> list[tuple[Plan, dict]]:
+    """The AP plans relevant to the event ``+?request``, with their unifiers."""
+    out = []
     for plan in agent.pl.candidates("+", "test", request):
         theta: dict = {}
-        if not unify(plan.pattern, request, theta, []):
-            continue
-        relevant = True
-        if OptionSelection.applicable(agent, plan, theta, event.intention):
-            return True
-    return False if relevant else None
+        if unify(plan.pattern, request, theta, []):
+            out.append((plan, theta))
+    return out

@@ -134,6 +134,7 @@ class Intention:
         "fork_parent",
         "id",
         "parked",
+        "queued",
         "stack",
         "suspended",
         "to_drop",
@@ -152,6 +153,7 @@ class Intention:
         self.fork_children: list[Intention] | None = None
         self.fork_op: str | None = None
         self.to_drop: list[Intention] | None = None
+        self.queued = False
 
     def push(self, im: IntendedMeans) -> None:
         """Push an intended means."""
@@ -372,7 +374,7 @@ class Agent:
         """One reasoning cycle; True when it did something (an event, a step, a message)."""
         self.cycles += 1
         CONTEXT.agent = self
-        busy = self.sense()
+        busy = self.sense() if (self.env is not None or self.mailbox or self.timers) else False
         if self.deliberate():
             busy = True
         if self.act():
@@ -444,8 +446,8 @@ class Agent:
 
     def select_option(self, event: Event) -> Selection:
         """Relevant and applicable plans: the replaceable step (:class:`OptionSelection`)."""
-        if event.type == "achieve" and event.op == "+" and event.literal.__class__ is Struct \
-                and event.literal.functor == "kqml_received" and self.builtin_pl.plans:
+        lit = event.literal
+        if lit.__class__ is Struct and lit.functor == "kqml_received" and event.type == "achieve":
             return self.selection.first_applicable(
                 self, event, self.builtin_pl.candidates(event.op, event.type, event.literal))
         return self.selection.select(self, event)
@@ -549,6 +551,8 @@ class Agent:
 
     def has_atomic_running(self) -> bool:
         """True when an atomic intention is runnable (it runs alone)."""
+        if not self.pl.has_atomic:
+            return False
         for intn in self.intentions:
             if intn.atomic:
                 return True
@@ -571,8 +575,9 @@ class Agent:
         im = intn.stack[-1]
         cont = im.cont
         if not cont:
-            self.requeue(intn)
             self.clear_intention(intn)
+            if intn.alive and intn.wait is None:
+                self.requeue(intn)
             return True
         node = cont[-1]
         nxt = node.next
@@ -588,19 +593,24 @@ class Agent:
         except RecursionError as e:
             raise RunawayError("a term is nested too deeply to process") from e
         if intn.wait is None and intn.alive and not intn.parked:
-            self.requeue(intn)
             self.clear_intention(intn)
+            if intn.alive and intn.wait is None:
+                self.requeue(intn)
         return True
 
     def select_intention(self) -> Intention | None:
         """Round-robin; an atomic intention first."""
         if not self.intentions:
             return None
-        for intn in self.intentions:
-            if intn.atomic:
-                self.intentions.remove(intn)
-                return intn
-        return self.intentions.popleft()
+        if self.pl.has_atomic:
+            for intn in self.intentions:
+                if intn.atomic:
+                    self.intentions.remove(intn)
+                    intn.queued = False
+                    return intn
+        intn = self.intentions.popleft()
+        intn.queued = False
+        return intn
 
     def requeue(self, intn: Intention) -> None:
         """Put an intention at the end of the running queue."""
@@ -610,7 +620,8 @@ class Agent:
                 intn.parked = True
                 self.parked.append(intn)
             return
-        if intn not in self.intentions:
+        if not intn.queued:
+            intn.queued = True
             self.intentions.append(intn)
 
     def resume(self, intn: Intention) -> None:
@@ -671,10 +682,9 @@ class Agent:
             self._branch_finished(parent, intn)
 
     def _remove_running(self, intn: Intention) -> None:
-        try:
+        if intn.queued:
+            intn.queued = False
             self.intentions.remove(intn)
-        except ValueError:
-            pass
 
     def _branch_finished(self, parent: Intention, child: Intention) -> None:
         children = parent.fork_children or []

@@ -87,6 +87,7 @@ class PlanLibrary:
         self._var_plans: dict[tuple[str, str], list[Plan]] = {}
         self._counter = 0
         self.has_meta_plans = False
+        self.has_atomic = False
 
     def add(self, plan: Plan, at_end: bool = True) -> None:
         """Add a plan at the end (default) or the beginning of the library."""
@@ -107,6 +108,8 @@ class PlanLibrary:
             bucket.insert(0, plan)
         if plan.op == "^":
             self.has_meta_plans = True
+        if plan.atomic:
+            self.has_atomic = True
 
     def remove(self, plan: Plan) -> None:
         """Remove a plan."""

@@ -753,8 +753,9 @@ def suspend(ctx: IAContext, goal: Term = None) -> bool:
     targets = [ctx.intention] if goal is None else [i for i, _ in _goal_ims(ag, goal)]
     for intn in targets:
         intn.suspended = True
-        if intn in ag.intentions:
+        if intn.queued:
             ag.intentions.remove(intn)
+            intn.queued = False
             intn.parked = True
             ag.parked.append(intn)
         if intn is ctx.intention:

@@ -101,12 +101,18 @@ class Struct:
         ground = atail is None
         if ground:
             for a in args:
-                if not is_ground(a):
+                ta = type(a)
+                if ta is float or ta is str:
+                    continue
+                if ta is Var or ta is FreshVar or not a.ground:
                     ground = False
                     break
         if ground:
             for a in annots:
-                if not is_ground(a):
+                ta = type(a)
+                if ta is float or ta is str:
+                    continue
+                if ta is Var or ta is FreshVar or not a.ground:
                     ground = False
                     break
         self.ground = ground
