@@ -91,8 +91,9 @@ NO_FAULTS = Faults()
 
 
 def reason(kind: str, text: str) -> Literal:
-    """The failure annotation term: ``reason(kind, "text")``."""
-    return Literal("reason", (Literal(kind), String(text)))
+    """Why an action failed, ``kind("text")``; the interpreter annotates the failure with
+    ``reason(kind("text"))``, e.g. ``reason(failed("Arm: Mode not armable"))``."""
+    return Literal(kind, (String(text),))
 
 
 # ---------------------------------------------------------------- transports
@@ -361,7 +362,7 @@ class _Link:
 
         def done(ok: bool, why: Literal | None) -> None:
             # A refused stream only means fewer percepts; an unanswered one is asked again.
-            lost = why is not None and why.args[:1] == (Literal("timeout"),)
+            lost = why is not None and why.functor == "timeout"
             if not ok and lost and self.connected:
                 self.stream_queue.append(request)
 

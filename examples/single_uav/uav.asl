@@ -50,9 +50,11 @@ close_to(Lat, Lon) :- global_pos(X, Y) & math.abs(X - Lat) < 0.00001 & math.abs(
     land;
     .print("landing");
     !touch_down;
-    .print("landed and disarmed: mission complete").
+    .print("landed and disarmed: mission complete");
+    .stopMAS.
 
 +!touch_down : landed(true) & state(_, _, false).
 +!touch_down <- .wait(500); !touch_down.
 
--!mission[error(Kind)] <- .print("mission failed: ", Kind).
+-!mission[reason(Why)] <- .print("mission failed: ", Why); .stopMAS.
+-!mission <- .print("mission failed"); .stopMAS.

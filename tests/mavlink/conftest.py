@@ -40,13 +40,13 @@ class Outcome:
 
     @property
     def reason_kind(self) -> str:
-        assert self.reason is not None and isinstance(self.reason.args[0], Literal)
-        return self.reason.args[0].functor
+        assert self.reason is not None
+        return self.reason.functor
 
     @property
     def reason_text(self) -> str:
-        assert self.reason is not None and isinstance(self.reason.args[1], String)
-        return self.reason.args[1].value
+        assert self.reason is not None and isinstance(self.reason.args[0], String)
+        return self.reason.args[0].value
 
 
 @dataclass

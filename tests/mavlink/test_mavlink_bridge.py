@@ -287,9 +287,7 @@ def test_a_pymavlink_url_in_wall_time_works_like_a_real_sitl() -> None:
             time.sleep(0.005)
         assert results, "no answer from the vehicle within 5 s"
         ok, why = results[0]
-        assert ok is False and why == Literal(
-            "reason", (atom("failed"), string("Arm: Mode not armable"))
-        )
+        assert ok is False and why == Literal("failed", (string("Arm: Mode not armable"),))
     finally:
         stop.set()
         thread.join(2)

@@ -1,0 +1,65 @@
+"""End to end: ``apxform run`` flies Jason agents on the embedded simulated vehicle."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from apxform.cli import cli
+
+EXAMPLE = Path(__file__).parents[2] / "examples" / "single_uav" / "single_uav.mas2j"
+
+MISSION_OUTPUT = [
+    "[uav] connected, home known: starting the mission",
+    "[uav] mode GUIDED",
+    "[uav] motors armed",
+    "[uav] taking off to 20 m",
+    "[uav] reached 20 m",
+    "[uav] flying to the waypoint -27.603683, -48.518052",
+    "[uav] waypoint reached",
+    "[uav] returning home",
+    "[uav] over home",
+    "[uav] landing",
+    "[uav] landed and disarmed: mission complete",
+]
+
+
+def run(*args: str) -> tuple[int, list[str]]:
+    result = CliRunner().invoke(cli, ["run", *args])
+    return result.exit_code, result.output.splitlines()
+
+
+def test_apxform_run_flies_the_single_uav_example() -> None:
+    assert run(str(EXAMPLE)) == (0, MISSION_OUTPUT)
+
+
+def test_the_example_flies_with_an_explicit_sim_vehicle_too() -> None:
+    assert run(str(EXAMPLE), "--vehicle", "sim") == (0, MISSION_OUTPUT)
+
+
+def test_a_refused_arming_reaches_the_agent_as_the_failure_reason(tmp_path: Path) -> None:
+    agent = tmp_path / "uav.asl"
+    agent.write_text(
+        "!go.\n"
+        '+!go : state(_, true, _) <- set_mode("RTL"); arm_motors(true).\n'
+        "+!go <- .wait(100); !go.\n"
+        '-!go[reason(R)] <- .print("refused: ", R); .stopMAS.\n'
+    )
+    code, lines = run(str(agent), "--vehicle", "sim")
+    assert (code, lines) == (0, ['[uav] refused: failed("Arm: Mode not armable")'])
+
+
+def test_two_agents_fly_two_vehicles(tmp_path: Path) -> None:
+    agent = tmp_path / "uav.asl"
+    agent.write_text(
+        "!go.\n"
+        "+!go : state(_, true, _) <- set_mode(guided); arm_motors(true); takeoff(5); !up.\n"
+        "+!go <- .wait(100); !go.\n"
+        '+!up : altitude(A) & A >= 4.9 <- .my_name(N); .print(N, " up"); .wait(5000); .stopMAS.\n'
+        "+!up <- .wait(100); !up.\n"
+    )
+    project = tmp_path / "two.mas2j"
+    project.write_text("MAS two {\n    agents:\n        uav uav.asl #2;\n}\n")
+    code, lines = run(str(project), "--vehicle", "sim")
+    assert code == 0 and sorted(lines) == ["[uav1] uav1 up", "[uav2] uav2 up"]
