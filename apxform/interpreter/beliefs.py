@@ -111,6 +111,26 @@ class BeliefBase:
                 return lit.with_annots(removed)
         return None
 
+    def remove_first(self, key: tuple[bool, str | None, str, int], annots: tuple[Term, ...]) -> Struct | None:
+        """``-+``'s deletion: from the first fact of ``key`` that has all ``annots``, remove them.
+
+        Returns the literal of the ``-b`` event (the fact with the removed annotations), or None.
+        """
+        entries = self._index.get(key)
+        if not entries:
+            return None
+        for i, e in enumerate(entries):
+            if type(e) is not Struct:
+                continue
+            if all(_has(e.annots, a) for a in annots):
+                kept = tuple(x for x in e.annots if not _has(annots, x))
+                if any(is_source(x) for x in kept):
+                    entries[i] = e.with_annots(kept)
+                else:
+                    del entries[i]
+                return e.with_annots(annots)
+        return None
+
     def remove_fact(self, fact: Struct) -> bool:
         """Remove a stored fact entirely (the object itself)."""
         entries = self._index.get(fact.key)
@@ -145,3 +165,10 @@ class BeliefBase:
 
 
 _EMPTY: list[Entry] = []
+
+
+def _has(annots: tuple[Term, ...], a: Term) -> bool:
+    for x in annots:
+        if x is a or term_equal(x, a):
+            return True
+    return False

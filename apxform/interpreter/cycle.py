@@ -321,6 +321,19 @@ class Agent:
 
     def prepare(self, t: Term, b: dict) -> Term:
         """A body literal ready to become an event or belief: exported, ``source(self)`` added."""
+        if type(t) is Struct and not t.annots and t.atail is None:
+            # the common case (``!g(X+1)``, ``+b(X)``): build the literal in one go
+            args = []
+            for a in t.args:
+                ta = type(a)
+                if ta is float or ta is str:
+                    args.append(a)
+                    continue
+                v = apply(a, b)
+                if not _is_ground(v):
+                    v = _escape(v, b)
+                args.append(v)
+            return Struct(t.functor, tuple(args), _SELF_ANNOTS, t.neg, t.ns)
         t = self.export(t, b)
         if type(t) is Struct:
             for a in t.annots:
@@ -786,6 +799,7 @@ class Agent:
 
 
 _SOURCE_SELF = Struct("source", (Struct("self"),))
+_SELF_ANNOTS = (_SOURCE_SELF,)
 
 
 def _is_ap(a: Term) -> bool:

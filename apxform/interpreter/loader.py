@@ -249,15 +249,18 @@ _NUM_OPS = {"<", "<=", ">", ">=", "==", "\\=="}
 
 
 def compile_context(ctx: Term) -> Any:
-    """A Python closure for contexts made only of numeric comparisons of bound values.
+    """A Python closure for the common contexts: facts and numeric comparisons in a conjunction.
 
-    ``N < L`` or ``X > 0 & X < 10`` need no solver; anything else returns None
-    (the solver is used). The closure gives the same answer as the solver when
-    both sides are numbers, and defers to the solver otherwise.
+    ``N < L``, ``c(N) & N < L`` or ``pos(X, Y) & X > 0`` need no general solver:
+    the closure walks the conjuncts left to right, backtracking over the facts
+    of each query. Anything else (``|``, ``not``, annotations, internal actions)
+    returns None and the solver is used; at run time a predicate that has rules,
+    or a comparison of non-numbers, falls back to the solver for the whole
+    context, so the answer is always the solver's.
     """
     if ctx is None:
         return None
-    checks: list[tuple[str, Term, Term]] = []
+    conjuncts: list[Any] = []
     stack = [ctx]
     while stack:
         t = stack.pop()
@@ -266,37 +269,66 @@ def compile_context(ctx: Term) -> Any:
             stack.append(t.left)
             continue
         if type(t) is Expr and t.op in _NUM_OPS and _simple(t.left) and _simple(t.right):
-            checks.append((t.op, t.left, t.right))
+            conjuncts.append((t.op, t.left, t.right))
+            continue
+        if type(t) is Struct and not t.annots and t.atail is None and t.functor not in ("true", "false"):
+            conjuncts.append(t)
             continue
         return None
-    checks.reverse()
-    from apxform.interpreter.solve import first_solution
-    from apxform.interpreter.unify import CONTEXT, deref, evaluate
+    from apxform.interpreter.solve import first_solution, rename
+    from apxform.interpreter.unify import CONTEXT, deref, evaluate, undo, unify
+
+    n = len(conjuncts)
+
+    class _Fallback(Exception):
+        pass
+
+    def check(op: str, left: Term, right: Term, b: dict) -> bool:
+        x = deref(left, b) if type(left) is not float else left
+        y = deref(right, b) if type(right) is not float else right
+        if type(x) is not float or type(y) is not float:
+            x, y = _number(x, b, evaluate), _number(y, b, evaluate)
+            if x is None or y is None:
+                raise _Fallback
+        if op == "<":
+            return x < y
+        if op == "<=":
+            return x <= y
+        if op == ">":
+            return x > y
+        if op == ">=":
+            return x >= y
+        same = x == y or (x != x and y != y)  # noqa: PLR0124
+        return same if op == "==" else not same
+
+    def search(i: int, b: dict, trail: list) -> bool:
+        while i < n:
+            c = conjuncts[i]
+            if type(c) is tuple:
+                if not check(c[0], c[1], c[2], b):
+                    return False
+                i += 1
+                continue
+            entries = CONTEXT.agent.bb.candidates(c.key)
+            for e in entries:
+                if type(e) is not Struct:
+                    raise _Fallback
+            for e in list(entries) if len(entries) > 1 else entries:
+                fact = e if e.ground else rename(e, {})
+                mark = len(trail)
+                if all(unify(x, y, b, trail) for x, y in zip(c.args, fact.args)) and search(i + 1, b, trail):
+                    return True
+                undo(b, trail, mark)
+            return False
+        return True
 
     def run(b: dict) -> bool:
-        for op, left, right in checks:
-            x = deref(left, b) if type(left) is not float else left
-            y = deref(right, b) if type(right) is not float else right
-            if type(x) is not float or type(y) is not float:
-                x2, y2 = _number(x, b, evaluate), _number(y, b, evaluate)
-                if x2 is None or y2 is None:
-                    return first_solution(CONTEXT.agent, ctx, b, [])
-                x, y = x2, y2
-            if op == "<":
-                ok = x < y
-            elif op == "<=":
-                ok = x <= y
-            elif op == ">":
-                ok = x > y
-            elif op == ">=":
-                ok = x >= y
-            elif op == "==":
-                ok = x == y or (x != x and y != y)  # noqa: PLR0124
-            else:
-                ok = not (x == y or (x != x and y != y))  # noqa: PLR0124
-            if not ok:
-                return False
-        return True
+        trail: list = []
+        try:
+            return search(0, b, trail)
+        except _Fallback:
+            undo(b, trail, 0)
+            return first_solution(CONTEXT.agent, ctx, b, [])
 
     return run
 

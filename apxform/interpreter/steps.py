@@ -117,31 +117,12 @@ def delete_belief(ag: Agent, lit: Term) -> Struct | None:
     """Remove ``lit``'s annotations from the first belief it matches; the event literal or None."""
     if type(lit) is not Struct:
         return None
-    if _anonymous_args(lit):
-        # -+b(X): the first fact of the predicate that has the annotations
-        for e in ag.bb.candidates(lit.key):
-            if type(e) is Struct and all(any(_same(a, x) for x in e.annots) for a in lit.annots):
-                return ag.bb.remove_annots(e.with_annots(lit.annots))
-        return None
     b: dict = {}
     if not first_solution(ag, lit, b, []):
         return None
     inst = apply(lit, b)
     removed = ag.bb.remove_annots(inst)
     return removed
-
-
-def _anonymous_args(lit: Struct) -> bool:
-    from apxform.interpreter.terms import FreshVar
-
-    return all(type(a) is FreshVar for a in lit.args) and len({id(a) for a in lit.args}) == len(lit.args) \
-        and all(type(a) is Struct and a.ground for a in lit.annots)
-
-
-def _same(a: Term, b: Term) -> bool:
-    from apxform.interpreter.terms import term_equal
-
-    return term_equal(a, b)
 
 
 class DelAddBelief(Step):
@@ -154,8 +135,7 @@ class DelAddBelief(Step):
         if type(lit) is not Struct:
             self.fail(ag, intn, im, "belief_revision_failed", f"cannot add {format_term(lit)}")
             return
-        anon = Struct(lit.functor, tuple(rename_anon(len(lit.args))), lit.annots, lit.neg, lit.ns)
-        removed = delete_belief(ag, anon)
+        removed = ag.bb.remove_first(lit.key, tuple(a for a in lit.annots if _ground_annot(a)))
         if removed is not None:
             ag.update_events(Event("-", "belief", removed, None))
         if ag.bb.add(lit) is None:
@@ -164,11 +144,8 @@ class DelAddBelief(Step):
             intn.wait = "event"
 
 
-def rename_anon(n: int) -> list[Term]:
-    """``n`` fresh anonymous variables."""
-    from apxform.interpreter.terms import FreshVar
-
-    return [FreshVar("_") for _ in range(n)]
+def _ground_annot(a: Term) -> bool:
+    return type(a) is not Struct or a.ground
 
 
 class Action(Step):
