@@ -246,11 +246,16 @@ class OptionSelection:
     def first_applicable(self, agent: Agent, event: Event, plans: list[Plan]) -> Option | NoOption:
         """The first relevant plan whose context holds."""
         relevant = False
-        pattern_unify = unify
+        lit = event.literal
         for plan in plans:
-            b: dict = {}
-            if not pattern_unify(plan.pattern, event.literal, b, []):
-                continue
+            arg_vars = plan.arg_vars
+            if arg_vars is not None and type(lit) is Struct:
+                # trigger of distinct plain variables, no annotations: relevant by construction
+                b = dict(zip(arg_vars, lit.args))
+            else:
+                b = {}
+                if not unify(plan.pattern, lit, b, []):
+                    continue
             relevant = True
             if plan.context is None:
                 return Option(plan, b)

@@ -56,6 +56,14 @@ class Plan:
     order: int = 0
     file: str = ""
     scope: dict[str, Var] = field(default_factory=dict)
+    arg_vars: tuple[Var, ...] | None = None
+
+    def __post_init__(self) -> None:
+        p = self.pattern
+        if type(p) is Struct and not p.annots and p.atail is None \
+                and all(type(a) is Var and a.name != "_" for a in p.args) \
+                and len({id(a) for a in p.args}) == len(p.args):
+            self.arg_vars = p.args
 
     @property
     def key(self) -> tuple[Any, ...] | None:

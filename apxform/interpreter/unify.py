@@ -406,10 +406,25 @@ def evaluate(t: Term, b: Bindings) -> float:
         op = t.op
         if op not in ARITH_OPS:
             raise EvalError(f"{op} is not arithmetic")
-        if t.right is None:
-            x = evaluate(t.left, b)
+        x = t.left
+        if type(x) is not float:
+            if type(x) is Var or type(x) is FreshVar:
+                x = deref(x, b)
+            if type(x) is not float:
+                x = evaluate(x, b)
+        y = t.right
+        if y is None:
             return -x if op == "-" else x
-        return arith(op, evaluate(t.left, b), evaluate(t.right, b))
+        if type(y) is not float:
+            if type(y) is Var or type(y) is FreshVar:
+                y = deref(y, b)
+            if type(y) is not float:
+                y = evaluate(y, b)
+        if op == "+":
+            return x + y
+        if op == "-":
+            return x - y
+        return arith(op, x, y)
     if tt is Call:
         fn = FUNCTIONS.get((t.name, len(t.args)))
         if fn is None:
