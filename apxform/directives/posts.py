@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from apxform.directives.terms import with_annots
+from apxform.directives.terms import relit, with_annots
 from apxform.syntax.ast import (
     Body,
     BodyLiteral,
@@ -84,7 +84,7 @@ def rewrite_goal_posts(node, entry: EntryAnnots):
         return dataclasses.replace(node, body=body, subplans=subplans)
     if isinstance(node, Literal):
         args = tuple(rewrite_goal_posts(a, entry) for a in node.args)
-        return node if _same(args, node.args) else dataclasses.replace(node, args=args, span=None)
+        return node if _same(args, node.args) else relit(node, args, node.annots, node.annots_tail)
     if isinstance(node, ListTerm):
         items = tuple(rewrite_goal_posts(i, entry) for i in node.items)
         return node if _same(items, node.items) else ListTerm(items, node.tail)

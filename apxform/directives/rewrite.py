@@ -315,11 +315,13 @@ class _Rewrite:
         annotation = scope.options.annotation
         marked: set[tuple] = set()
         plans_of: dict[tuple, list[Plan]] = {}
+        literals: dict[int, list[APLiteral]] = {}
         for plan in _all_items(scope.items):
             if not isinstance(plan, Plan):
                 continue
             try:
                 found = find_ap_literals(plan, annotation, self.rule_heads)
+                literals[id(plan)] = found
             except SelectError as exc:
                 errors.append(error(exc.message, exc.span or plan.span))
                 continue
@@ -343,7 +345,7 @@ class _Rewrite:
             for plan in plans:
                 if plan.subplans is not None:
                     errors.append(error("plans with sub-plans cannot be rewritten", plan.span))
-                found = find_ap_literals(plan, annotation, self.rule_heads)
+                found = literals.get(id(plan), [])
                 if dispatcher is not None:
                     trigger = Trigger(
                         "+", "achieve", Literal(literal.functor, (plan.trigger.literal,))

@@ -6,7 +6,6 @@ only where the node is rebuilt), so equality of rewritten trees is structural.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable, Iterator
 
 from apxform.syntax.ast import (
@@ -32,52 +31,75 @@ from apxform.syntax.ast import (
 Node = object
 
 
+def _children(node: Node) -> tuple:
+    """The direct sub-nodes of ``node``, in source order."""
+    kind = type(node)
+    if kind is Literal:
+        if node.annots_tail is None:
+            return (*node.args, *node.annots)
+        return (*node.args, *node.annots, node.annots_tail)
+    if kind is Var:
+        return node.annots if node.annots_tail is None else (*node.annots, node.annots_tail)
+    if kind is BinOp:
+        return (node.left, node.right)
+    if kind is UnOp:
+        return (node.operand,)
+    if kind is BodyLiteral:
+        return (node.term,)
+    if kind is Body:
+        return node.formulas
+    if kind is ListTerm:
+        return node.items if node.tail is None else (*node.items, node.tail)
+    if kind is If:
+        parts = [part for branch in node.branches for part in branch]
+        if node.else_body is not None:
+            parts.append(node.else_body)
+        return tuple(parts)
+    if kind is While or kind is For:
+        return (node.condition, node.body)
+    if kind is Fork:
+        return node.branches
+    if kind is Trigger:
+        return (node.literal,)
+    if kind is Rule:
+        return (node.head, node.body)
+    if kind is Plan:
+        parts = [
+            p
+            for p in (node.label, node.trigger, node.context, node.goal_condition, node.body)
+            if p is not None
+        ]
+        return (*parts, *(node.subplans or ()))
+    return ()
+
+
 def walk_term(term: Node) -> Iterator[Node]:
-    """Every sub-term of ``term`` (itself first), descending into code terms too."""
-    yield term
-    if isinstance(term, (Literal, Var)):
-        for sub in (*getattr(term, "args", ()), *term.annots):
-            yield from walk_term(sub)
-        if term.annots_tail is not None:
-            yield from walk_term(term.annots_tail)
-    elif isinstance(term, ListTerm):
-        for sub in term.items:
-            yield from walk_term(sub)
-        if term.tail is not None:
-            yield from walk_term(term.tail)
-    elif isinstance(term, BinOp):
-        yield from walk_term(term.left)
-        yield from walk_term(term.right)
-    elif isinstance(term, UnOp):
-        yield from walk_term(term.operand)
-    elif isinstance(term, Trigger):
-        yield from walk_term(term.literal)
-    elif isinstance(term, Rule):
-        yield from walk_term(term.head)
-        yield from walk_term(term.body)
-    elif isinstance(term, Plan):
-        for part in (term.label, term.trigger, term.context, term.goal_condition, term.body):
-            if part is not None:
-                yield from walk_term(part)
-        for sub in term.subplans or ():
-            yield from walk_term(sub)
-    elif isinstance(term, Body):
-        for formula in term.formulas:
-            yield from walk_term(formula)
-    elif isinstance(term, BodyLiteral):
-        yield from walk_term(term.term)
-    elif isinstance(term, If):
-        for condition, body in term.branches:
-            yield from walk_term(condition)
-            yield from walk_term(body)
-        if term.else_body is not None:
-            yield from walk_term(term.else_body)
-    elif isinstance(term, (While, For)):
-        yield from walk_term(term.condition)
-        yield from walk_term(term.body)
-    elif isinstance(term, Fork):
-        for body in term.branches:
-            yield from walk_term(body)
+    """Every sub-term of ``term`` (itself first, then depth-first in source order)."""
+    stack = [term]
+    while stack:
+        node = stack.pop()
+        yield node
+        children = _children(node)
+        if children:
+            stack.extend(reversed(children))
+
+
+def relit(
+    literal: Literal,
+    args: tuple[Term, ...],
+    annots: tuple[Term, ...],
+    tail: Term | None,
+) -> Literal:
+    """``literal`` with new arguments and annotations (no span): faster than ``replace``."""
+    return Literal(
+        literal.functor,
+        args,
+        annots,
+        literal.negated,
+        literal.namespace,
+        tail,
+        literal.quoted,
+    )
 
 
 def var_names(term: Node) -> list[str]:
@@ -101,12 +123,11 @@ def map_vars(term: Term, function: Callable[[Var], Term]) -> Term:
             )
         return replaced
     if isinstance(term, Literal):
-        return dataclasses.replace(
+        return relit(
             term,
-            args=tuple(map_vars(a, function) for a in term.args),
-            annots=tuple(map_vars(a, function) for a in term.annots),
-            annots_tail=None if term.annots_tail is None else map_vars(term.annots_tail, function),
-            span=None,
+            tuple(map_vars(a, function) for a in term.args),
+            tuple(map_vars(a, function) for a in term.annots),
+            None if term.annots_tail is None else map_vars(term.annots_tail, function),
         )
     if isinstance(term, ListTerm):
         return ListTerm(
@@ -142,7 +163,7 @@ def strip_ap(term: Term) -> Term:
         args = tuple(strip_ap(a) for a in term.args)
         if annots == term.annots and args == term.args:
             return term
-        return dataclasses.replace(term, args=args, annots=annots, span=None)
+        return relit(term, args, annots, term.annots_tail)
     if isinstance(term, BinOp):
         left, right = strip_ap(term.left), strip_ap(term.right)
         if left is term.left and right is term.right:
@@ -163,7 +184,7 @@ def strip_ap(term: Term) -> Term:
 def with_annots(literal: Literal, *annots: Term) -> Literal:
     """``literal`` with ``annots`` put first (kept out if already present)."""
     extra = tuple(a for a in annots if a not in literal.annots)
-    return dataclasses.replace(literal, annots=extra + literal.annots, span=None)
+    return relit(literal, literal.args, extra + literal.annots, literal.annots_tail)
 
 
 def lit(functor: str, *args: Term, annots: tuple[Term, ...] = ()) -> Literal:
