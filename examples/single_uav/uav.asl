@@ -20,13 +20,19 @@ close_to(Lat, Lon) :- global_pos(X, Y) & math.abs(X - Lat) < 0.00001 & math.abs(
 +!mission <- .wait(200); !mission.
 
 +!take_off : cruise_altitude(Alt) <-
-    set_mode("GUIDED");
-    .print("mode GUIDED");
-    arm_motors(true);
-    .print("motors armed");
+    !guided;
+    !arm;
     takeoff(Alt);
     .print("taking off to ", Alt, " m");
     !reach_altitude(Alt).
+
+// A real ArduCopter refuses GUIDED and arming until its EKF and pre-arm checks
+// settle; the refusal's STATUSTEXT comes back as reason(Kind("Text")).
++!guided <- set_mode("GUIDED"); .print("mode GUIDED").
+-!guided[reason(Why)] <- .print("GUIDED refused: ", Why, "; again in 2 s"); .wait(2000); !guided.
+
++!arm <- arm_motors(true); .print("motors armed").
+-!arm[reason(Why)] <- .print("arming refused: ", Why, "; again in 2 s"); .wait(2000); !arm.
 
 +!reach_altitude(Alt) : altitude(A) & A >= Alt * 0.95 <- .print("reached ", Alt, " m").
 +!reach_altitude(Alt) <- .wait(500); !reach_altitude(Alt).

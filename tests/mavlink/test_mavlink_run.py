@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+import threading
+import time
 from pathlib import Path
 
 from click.testing import CliRunner
 
 from apxform.cli import cli
+from apxform.mavlink.bridge import DEFAULT_HOME
+from apxform.mavlink.kinematics import Copter
+from apxform.mavlink.vehicle import SimVehicle
 
 EXAMPLE = Path(__file__).parents[2] / "examples" / "single_uav" / "single_uav.mas2j"
 
@@ -63,3 +68,24 @@ def test_two_agents_fly_two_vehicles(tmp_path: Path) -> None:
     project.write_text("MAS two {\n    agents:\n        uav uav.asl #2;\n}\n")
     code, lines = run(str(project), "--vehicle", "sim")
     assert code == 0 and sorted(lines) == ["[uav1] uav1 up", "[uav2] uav2 up"]
+
+
+def test_the_example_flies_in_wall_time_over_a_pymavlink_url() -> None:
+    """The real-vehicle path end to end: a URL, the wall clock, a vehicle living in real time
+    (here the embedded one at 25x in its own thread, standing in for a SITL)."""
+    vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=25.0)
+    stop = threading.Event()
+
+    def fly() -> None:
+        while not stop.is_set():
+            vehicle.advance_to(time.monotonic() * 1000.0)
+            time.sleep(0.002)
+
+    thread = threading.Thread(target=fly, daemon=True)
+    thread.start()
+    try:
+        assert run(str(EXAMPLE), "--vehicle", vehicle.url, "--wall-clock") == (0, MISSION_OUTPUT)
+    finally:
+        stop.set()
+        thread.join(2)
+        vehicle.close()
