@@ -41,7 +41,7 @@ from apxform.interpreter.terms import (
     merge_annots,
 )
 from apxform.interpreter.trace import Trace, TraceRecord
-from apxform.interpreter.unify import CONTEXT, apply, undo, unify
+from apxform.interpreter.unify import CONTEXT, EvalError, apply, evaluate, undo, unify
 
 MAX_DEPTH = 10_000
 """Intended means in one intention before the run stops as a runaway program."""
@@ -334,6 +334,12 @@ class Agent:
                 if ta is float or ta is str:
                     args.append(a)
                     continue
+                if ta is Expr:
+                    try:
+                        args.append(evaluate(a, b))
+                        continue
+                    except EvalError:
+                        pass
                 v = apply(a, b)
                 if not _is_ground(v):
                     v = _escape(v, b)
@@ -511,19 +517,22 @@ class Agent:
     def _new_im(self, event: Event, option: Option) -> IntendedMeans:
         plan = option.plan
         im = IntendedMeans(plan, option.unif, event.op, event.type, event.literal)
-        if event.target is not None or (event.op == "-" and event.type == "achieve"):
+        if event.op == "-" and event.type == "achieve" or event.target is not None:
             im.handles = event.target
-        if plan.index is not None and self.trace is not None:
+        if self.trace is not None:
+            self._trace_option(event, plan)
+        return im
+
+    def _trace_option(self, event: Event, plan: Plan) -> None:
+        if plan.index is not None:
             self.record("plan", format_event(event.op, event.type, event.literal), plan.index,
                         plan.label_name)
-        if self.trace is not None and event.op == "+" and event.type == "test" \
-                and type(event.literal) is Struct:
+        if event.op == "+" and event.type == "test" and type(event.literal) is Struct:
             lit = event.literal
             kept = tuple(a for a in lit.annots if not _is_ap(a))
             if len(kept) != len(lit.annots):
                 kept = tuple(a for a in kept if not is_source(a))
                 self.record("reveal", format_term(lit.with_annots(kept)))
-        return im
 
     def add_intended_means(self, event: Event, option: Option) -> None:
         """Rules ExtEv/IntEv: a new intention, or push on the event's intention (with TRO)."""
@@ -539,6 +548,7 @@ class Agent:
             # tail-recursion optimisation (Jason's default): the caller's last formula was this goal
             if (
                 top.type == "achieve"
+                and top.op == "+"
                 and not top.cont
                 and top.waiting is not None
                 and top.deliberation is None

@@ -330,6 +330,18 @@ def compile_context(ctx: Term) -> Any:
             undo(b, trail, 0)
             return first_solution(CONTEXT.agent, ctx, b, [])
 
+    if n == 1 and type(conjuncts[0]) is tuple and conjuncts[0][0] == "<" and type(conjuncts[0][1]) is Var:
+        # the commonest context of all, ``N < L``: no search, no trail
+        _, var, limit = conjuncts[0]
+
+        def less(b: dict) -> bool:
+            x = b.get(var, var)
+            y = limit if type(limit) is float else deref(limit, b)
+            if type(x) is float and type(y) is float:
+                return x < y
+            return run(b)
+
+        return less
     return run
 
 
