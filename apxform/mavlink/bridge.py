@@ -32,6 +32,8 @@ Link liveness counts any message from the vehicle, not only HEARTBEAT: with
 
 from __future__ import annotations
 
+import contextlib
+import io
 import socket
 import time
 from collections.abc import Callable, Sequence
@@ -53,6 +55,7 @@ from apxform.mavlink.manifest import (
 )
 from apxform.mavlink.vehicle import Faults, SimVehicle
 from apxform.syntax.ast import ListTerm, Literal, Number, String, Term
+from apxform.syntax.errors import Diagnostic, DiagnosticError
 
 GCS_SYSTEM_ID = 255
 GCS_COMPONENT_ID = mavlink.MAV_COMP_ID_MISSIONPLANNER
@@ -71,8 +74,11 @@ _RESULT_NAMES = {
 }
 
 
-class BridgeError(ValueError):
-    """A vehicle URL that cannot be used (the CLI shows it; no traceback)."""
+class BridgeError(DiagnosticError):
+    """Vehicle URLs that cannot be used: a diagnostic without a source location."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__([Diagnostic("error", message, None)])
 
 
 @dataclass(frozen=True, slots=True)
@@ -142,9 +148,11 @@ class _MavutilTransport:
         from pymavlink import mavutil
 
         try:
-            self._conn = mavutil.mavlink_connection(
-                url, source_system=GCS_SYSTEM_ID, source_component=GCS_COMPONENT_ID
-            )
+            # pymavlink prints its TCP connection retries; the CLI owns stdout.
+            with contextlib.redirect_stdout(io.StringIO()):
+                self._conn = mavutil.mavlink_connection(
+                    url, source_system=GCS_SYSTEM_ID, source_component=GCS_COMPONENT_ID
+                )
         except (OSError, ValueError) as exc:
             raise BridgeError(f"cannot open vehicle {url!r}: {exc}") from exc
 
@@ -621,7 +629,8 @@ def create_environment(
         urls = ["sim"] * len(agents)
     if len(urls) != len(agents):
         raise BridgeError(
-            f"{len(agents)} agents need {len(agents)} vehicle URLs (or one 'sim'), got {len(urls)}"
+            f"{len(urls)} vehicle URLs for {len(agents)} agents: give one per agent, in agent"
+            " order, or a single 'sim'"
         )
     connections: list[tuple[str, SimVehicle | None]] = []
     for index, url in enumerate(urls):

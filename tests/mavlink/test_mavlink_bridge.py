@@ -7,10 +7,16 @@ import threading
 import time
 from collections.abc import Callable
 
+import pytest
 from conftest import Driver, VirtualClock, atom, num, string
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
-from apxform.mavlink.bridge import DEFAULT_HOME, MavlinkEnvironment, create_environment
+from apxform.mavlink.bridge import (
+    DEFAULT_HOME,
+    BridgeError,
+    MavlinkEnvironment,
+    create_environment,
+)
 from apxform.mavlink.kinematics import Copter, GeoPoint, horizontal_distance_m, ned_to_geo
 from apxform.mavlink.vehicle import Faults, SimVehicle
 from apxform.syntax.ast import Literal, Number
@@ -312,3 +318,16 @@ def _drain(client: socket.socket) -> list[mavlink.MAVLink_message]:
         except TimeoutError:
             return messages
         messages.extend(parser.parse_buffer(data) or [])
+
+
+def test_one_url_per_agent_or_a_single_sim() -> None:
+    clock = VirtualClock()
+    with pytest.raises(BridgeError, match="3 vehicle URLs for 2 agents"):
+        create_environment(["sim", "sim", "sim"], ["a", "b"], clock)
+    env = create_environment(["sim"], ["a", "b", "c"], clock)
+    env.start(["a", "b", "c"], clock)
+    try:
+        assert [v.system_id for v in env.vehicles.values()] == [1, 2, 3]
+        assert len({v.address for v in env.vehicles.values()}) == 3
+    finally:
+        env.stop()

@@ -89,3 +89,9 @@ def test_the_example_flies_in_wall_time_over_a_pymavlink_url() -> None:
         stop.set()
         thread.join(2)
         vehicle.close()
+
+
+def test_an_unusable_vehicle_url_is_an_error_not_a_traceback() -> None:
+    code, lines = run(str(EXAMPLE), "--vehicle", "udpin:192.0.2.1:14550")
+    assert code == 2
+    assert lines[-1].startswith("error: cannot open vehicle 'udpin:192.0.2.1:14550': ")
