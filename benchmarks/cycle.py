@@ -1,6 +1,6 @@
 """Reasoning-cycle throughput of the apxform interpreter, side by side with python-agentspeak.
 
-    python benchmarks/cycle.py [--n 100000] [--memory]
+    python benchmarks/cycle.py [--n 100000] [--repeat 3] [--memory]
 
 Three programs (plan executions per second, higher is better):
 
@@ -86,14 +86,18 @@ def main() -> None:
     """Print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=100_000, help="iterations per program")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per program (best is kept)")
     parser.add_argument("--memory", action="store_true", help="also measure memory of (a) at 1e5 and 1e6")
     args = parser.parse_args()
     sys.setrecursionlimit(100_000)
     print(f"{'program':8} {'apxform /s':>12} {'agentspeak /s':>14} {'ratio':>7}")
     for name, template in PROGRAMS.items():
         src = template.replace("{L}", str(args.n))
-        ours = args.n / run_apxform(src)
-        theirs_t = run_agentspeak(src)
+        # best of several alternating runs: the machine may be shared
+        ours_t = min(run_apxform(src) for _ in range(args.repeat))
+        times = [run_agentspeak(src) for _ in range(args.repeat)]
+        theirs_t = min(times) if times[0] is not None else None
+        ours = args.n / ours_t
         theirs = args.n / theirs_t if theirs_t else None
         ratio = f"{ours / theirs:6.2f}x" if theirs else "    n/a"
         theirs_text = f"{theirs:14,.0f}" if theirs else f"{'not installed':>14}"

@@ -452,16 +452,19 @@ class Agent:
 
     def deliberate(self) -> bool:
         """Select an event, find an option, add the intended means."""
-        if self.has_atomic_running():
+        if self.pl.has_atomic and self.has_atomic_running():
+            return False
+        if not self.events:
             return False
         event = self.select_event()
-        if event is None:
-            return False
         if event.resume is not None:
             self._resume_deliberation(event)
             return True
         selection = self.select_option(event)
-        self._apply_selection(event, selection)
+        if type(selection) is Option:
+            self.add_intended_means(event, selection)
+        else:
+            self._apply_selection(event, selection)
         return True
 
     def select_event(self) -> Event | None:
@@ -564,7 +567,11 @@ class Agent:
         intn.wait = None
         if self.pl.has_meta_plans and im.op == "+" and im.type == "achieve":
             self._meta_event(im.trigger_literal(), "executing")
-        self.requeue(intn)
+        if not intn.queued and not intn.suspended:
+            intn.queued = True
+            self.intentions.append(intn)
+        else:
+            self.requeue(intn)
 
     def no_option(self, event: Event, selection: NoOption) -> None:
         """Rule Rel2/Appl2: goal events fail, internal belief events go on, others are dropped."""
