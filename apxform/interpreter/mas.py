@@ -285,7 +285,8 @@ class Mas:
         return min(times) if times else None
 
     def _waiting_for_world(self) -> bool:
-        return any(ag.pending_actions for ag in self.agents) and not getattr(self.clock, "virtual", True)
+        """With real time and a world, percepts or action results may still come: keep polling."""
+        return self.env is not None and not getattr(self.clock, "virtual", True)
 
 
 def init_agent(ag: Agent, *parts: Loaded) -> None:
