@@ -261,7 +261,7 @@ def test_the_vehicle_sends_only_heartbeats_until_streams_are_requested() -> None
 
 def test_a_pymavlink_url_in_wall_time_works_like_a_real_sitl() -> None:
     """The non-sim path: a vehicle in another thread, reached by a pymavlink URL, on the wall clock."""
-    vehicle = _vehicle()
+    vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=10.0)  # 10 Hz heartbeats in wall time
     stop = threading.Event()
 
     def run_vehicle() -> None:

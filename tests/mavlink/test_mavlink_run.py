@@ -72,8 +72,8 @@ def test_two_agents_fly_two_vehicles(tmp_path: Path) -> None:
 
 def test_the_example_flies_in_wall_time_over_a_pymavlink_url() -> None:
     """The real-vehicle path end to end: a URL, the wall clock, a vehicle living in real time
-    (here the embedded one at 25x in its own thread, standing in for a SITL)."""
-    vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=25.0)
+    (here the embedded one at 50x in its own thread, standing in for a SITL)."""
+    vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=50.0)
     stop = threading.Event()
 
     def fly() -> None:
