@@ -178,6 +178,18 @@ class Intention:
         return [im.trigger_literal() for im in reversed(self.stack) if im.op == "+" and im.type == "achieve"]
 
 
+@dataclass(eq=False, slots=True)
+class Waiter:
+    """An intention in ``.wait`` for an event (``trigger``) or a condition (``formula``)."""
+
+    intention: Intention
+    token: Any
+    trigger: tuple[str, str, Term] | None = None
+    formula: Term = None
+    elapsed: Term = None
+    start: float = 0.0
+
+
 # ---------------------------------------------------------------- option selection
 
 
@@ -288,7 +300,7 @@ class Agent:
         self.selection = selection or OptionSelection()
         self.trace: Trace | None = None
         self.timers: list[tuple[float, int, Intention, Any]] = []
-        self.event_waits: list[tuple[Any, Intention, float | None, Any]] = []
+        self.event_waits: list[Waiter] = []
         self.feedback: deque[tuple[Intention, bool, Term]] = deque()
         self.pending_actions: set[int] = set()
         self.pending_asks: dict[str, tuple[Intention, Term]] = {}
@@ -380,17 +392,27 @@ class Agent:
             self.events.append(Event("^", "achieve", lit))
 
     def _check_event_waits(self, event: Event) -> None:
-        for entry in list(self.event_waits):
-            (op, type_, pattern), intn, _, _ = entry
-            if op != event.op or type_ != event.type or not intn.alive:
+        for w in list(self.event_waits):
+            intn = w.intention
+            if not intn.alive or intn.wait != w.token:
+                self.event_waits.remove(w)
                 continue
             im = intn.stack[-1]
             mark: list = []
-            if unify(pattern, event.literal, im.unif, mark):
-                self.event_waits.remove(entry)
-                self.resume(intn)
+            if w.trigger is not None:
+                op, type_, pattern = w.trigger
+                if op != event.op or type_ != event.type:
+                    continue
+                matched = unify(pattern, event.literal, im.unif, mark)
             else:
+                matched = first_solution(self, w.formula, im.unif, mark, intn)
+            if not matched:
                 undo(im.unif, mark, 0)
+                continue
+            self.event_waits.remove(w)
+            if w.elapsed is not None:
+                unify(w.elapsed, self.now() - w.start, im.unif, [])
+            self.resume(intn)
 
     # ------------------------------------------------------------ the cycle
 
@@ -427,13 +449,14 @@ class Agent:
             _, _, intn, token = heapq.heappop(self.timers)
             if not intn.alive or intn.wait != token:
                 continue
-            if isinstance(token, tuple) and token[0] == "event-timeout":
-                for entry in list(self.event_waits):
-                    if entry[1] is intn:
-                        self.event_waits.remove(entry)
-                intn.wait = None
-                self.fail(intn, "wait_timeout", "timeout in .wait")
-                continue
+            waiter = next((w for w in self.event_waits if w.token is token), None)
+            if waiter is not None:
+                self.event_waits.remove(waiter)
+                if waiter.elapsed is None:
+                    intn.wait = None
+                    self.fail(intn, "wait_timeout", "timeout in .wait")
+                    continue
+                unify(waiter.elapsed, now - waiter.start, intn.stack[-1].unif, [])
             self.resume(intn)
 
     def add_timer(self, intn: Intention, at: float, token: Any) -> None:

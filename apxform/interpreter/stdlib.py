@@ -133,20 +133,34 @@ def succeed(ctx: IAContext, *args: Term) -> bool:
 
 @internal_action(".wait")
 def wait(ctx: IAContext, *args: Term) -> bool:
-    """``.wait(ms)``, ``.wait({+b})``, ``.wait({+b}, ms)``, ``.wait("+b")``."""
+    """``.wait(ms)``, ``.wait({+b})``, ``.wait(condition)``, with a timeout and the elapsed time.
+
+    As Jason: ``.wait(E, T)`` fails with ``wait_timeout`` when nothing happened in
+    ``T`` ms; ``.wait(E, T, Elapsed)`` does not fail and binds the waited time.
+    """
+    from apxform.interpreter.cycle import Waiter
+    from apxform.interpreter.solve import first_solution
+
     ag, intn = ctx.agent, ctx.intention
     if intn is None:
         raise IAError(".wait outside a plan body")
-    if len(args) == 1 and type(args[0]) is float:
-        token = ("timer", id(ctx))
+    token = ("wait", id(ctx), ag.now())
+    if type(args[0]) is float:
         intn.wait = token
         ag.add_timer(intn, ag.now() + args[0], token)
         return True
-    pattern = _trigger_pattern(args[0])
+    trigger = None
+    formula = None
+    if type(args[0]) is CodeTerm or type(args[0]) is str:
+        trigger = _trigger_pattern(args[0])
+    else:
+        formula = args[0]
+        if first_solution(ag, formula, ctx.b, ctx.trail, intn):
+            return True
     timeout = args[1] if len(args) > 1 and type(args[1]) is float else None
-    token = ("event-timeout", id(ctx)) if timeout is not None else ("event", id(ctx))
+    elapsed = args[2] if len(args) > 2 else None
     intn.wait = token
-    ag.event_waits.append((pattern, intn, timeout, token))
+    ag.event_waits.append(Waiter(intn, token, trigger, formula, elapsed, ag.now()))
     if timeout is not None:
         ag.add_timer(intn, ag.now() + timeout, token)
     return True
@@ -659,9 +673,9 @@ def _all_intentions(ag: Any) -> list[Any]:
     for intn in list(ag.intentions) + [e.intention for e in ag.events if e.intention is not None] + ag.parked:
         if intn.alive and intn not in seen:
             seen.append(intn)
-    for entry in ag.event_waits:
-        if entry[1].alive and entry[1] not in seen:
-            seen.append(entry[1])
+    for w in ag.event_waits:
+        if w.intention.alive and w.intention not in seen:
+            seen.append(w.intention)
     for _, _, intn, _ in ag.timers:
         if intn.alive and intn not in seen:
             seen.append(intn)

@@ -227,3 +227,14 @@ def test_failing_sub_goal_resumes_the_deliberation_with_failure() -> None:
 
 def test_virtual_clock_starts_at_the_documented_epoch() -> None:
     assert VirtualClock().now() == 1622548800000.0
+
+
+def test_wait_with_timeout_fails_and_with_elapsed_does_not() -> None:
+    lines, _ = run("""
+        !m.
+        +!m <- !w1; .wait({+never}, 300, E); .print(elapsed(E)); .wait(b); .print(b_seen).
+        +!w1 <- .wait({+never}, 100).
+        -!w1[error(E)] <- .print(E); !!later.
+        +!later <- .wait(1000); +b.
+    """)
+    assert lines == ["wait_timeout", "elapsed(300)", "b_seen"]
