@@ -215,6 +215,8 @@ class _Link:
     updates: dict[str, Percept] = field(default_factory=dict)
     adds: list[Percept] = field(default_factory=list)
     status_texts: list[tuple[int, str]] = field(default_factory=list)
+    repeating: tuple[mavlink.MAVLink_message, float] | None = None
+    next_repeat: float = 0.0
     mav: mavlink.MAVLink = field(init=False)
 
     def __post_init__(self) -> None:
@@ -250,6 +252,13 @@ class _Link:
                 *self.target, pending.command, confirmation, *pending.params
             )
         )
+
+    def send_message(self, msg: mavlink.MAVLink_message, repeat_ms: float | None) -> None:
+        """Send an action's message; a repeated one replaces the previous repetition."""
+        self.send(msg)
+        if repeat_ms is not None:
+            self.repeating = (msg, repeat_ms / 1000.0)
+            self.next_repeat = self.now() + repeat_ms / 1000.0
 
     def start_command(self, command: int, params: tuple[float, ...], done: ActionDone) -> None:
         previous = self.pending.pop(command, None)
@@ -317,6 +326,7 @@ class _Link:
 
     def link_lost(self) -> None:
         self.connected = False
+        self.repeating = None  # never resume an old setpoint on reconnection
         seconds = self.timing.link_timeout
         failed, self.pending = self.pending, {}
         for pending in failed.values():
@@ -343,6 +353,9 @@ class _Link:
                     mavlink.MAV_STATE_ACTIVE,
                 )
             )
+        if self.connected and self.repeating is not None and now >= self.next_repeat:
+            self.send(self.repeating[0])
+            self.next_repeat = now + self.repeating[1]
         for command, pending in list(self.pending.items()):
             if now >= pending.deadline:
                 del self.pending[command]
@@ -381,6 +394,8 @@ class _Link:
         times = [self.to_clock_ms(self.next_gcs_heartbeat)]
         if self.connected:
             times.append(self.to_clock_ms(self.last_rx + self.timing.link_timeout))
+        if self.connected and self.repeating is not None:
+            times.append(self.to_clock_ms(self.next_repeat))
         for pending in self.pending.values():
             times.append(self.to_clock_ms(pending.deadline))
             if self.connected:
@@ -556,9 +571,10 @@ class MavlinkEnvironment:
             done(False, reason("bad_arguments", f"{spec.name}: {exc}"))
             return
         if spec.command is not None:
+            link.repeating = None  # a command (mode change, land ...) ends any setpoint stream
             link.start_command(spec.command, params, done)
         else:
-            link.send(message)
+            link.send_message(message, spec.repeat_ms)
             done(True, None)
 
     def perceive(self, agent: str) -> Sequence[Percept]:

@@ -17,6 +17,7 @@ the format in its comments; in short::
     args = Lat, Lon, Alt
     message = SET_POSITION_TARGET_GLOBAL_INT
     lat_int = Lat * 1e7
+    repeat_ms = 1000                sent again every second until the next command
 
     [percept altitude]              altitude(A) from GLOBAL_POSITION_INT
     message = GLOBAL_POSITION_INT
@@ -285,6 +286,9 @@ class ActionSpec:
     message: str | None
     fields: tuple[tuple[str, Expr], ...]
     span: Span
+    repeat_ms: float | None = None
+    """For a message: send it again at this period until the next command (a position
+    target has no ACK, so one lost datagram would otherwise lose the setpoint)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -421,7 +425,7 @@ def _bisect(starts: list[int], offset: int) -> int:
 # ---------------------------------------------------------------- building the manifest
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z_0-9]*\Z")
-_ACTION_KEYS = {"args", "command", "message"}
+_ACTION_KEYS = {"args", "command", "message", "repeat_ms"}
 _PERCEPT_KEYS = {"args", "message", "buf", "interval_ms", "skip_zero", "round"}
 _AUTO_FIELDS = {"target_system", "target_component", "time_boot_ms"}
 _PARAMS = tuple(f"param{i}" for i in range(1, 8))
@@ -606,8 +610,16 @@ class _Builder:
             expr = self._expr(entry, entry.value, 0, set(params))
             if expr is not None:
                 fields.append((entry.key, expr))
+        repeat = self._number(entries.get("repeat_ms"), "repeat_ms", positive=True)
+        if repeat is not None and has_command:
+            self._at_key(
+                entries["repeat_ms"],
+                "repeat_ms is only for message actions (commands are resent until acknowledged)",
+            )
         span = self.reader.span(section.offset, len(section.header) + 2)
-        self.actions[name] = ActionSpec(name, tuple(params), command, message, tuple(fields), span)
+        self.actions[name] = ActionSpec(
+            name, tuple(params), command, message, tuple(fields), span, repeat
+        )
 
     def _at_key(self, entry: _Entry, message: str) -> None:
         line_start = self.reader.line_starts[entry.line - 1]

@@ -331,3 +331,23 @@ def test_one_url_per_agent_or_a_single_sim() -> None:
         assert len({v.address for v in env.vehicles.values()}) == 3
     finally:
         env.stop()
+
+
+def test_a_setpoint_is_repeated_until_the_next_command(bridge: Make) -> None:
+    driver = bridge()
+    take_off(driver)
+    copter = driver.env.vehicles["uav"].copter
+    far = ned_to_geo(DEFAULT_HOME, 300.0, 0.0, -10.0)
+    must_succeed(driver, "uav", "setpoint", num(far.lat), num(far.lon), num(10))
+    driver.run_until(lambda: copter.north > 20.0, 10)
+    # The vehicle forgets its target (as if the datagram were lost); the repetition restores it.
+    copter.set_mode(5)
+    copter.set_mode(4)
+    driver.run_until(lambda: copter.north > 60.0, 5)
+    # A command ends the repetition: back in GUIDED the copter holds instead of resuming.
+    must_succeed(driver, "uav", "set_mode", string("LOITER"))
+    must_succeed(driver, "uav", "set_mode", string("GUIDED"))
+    held = copter.north
+    start = driver.clock.ms
+    driver.run_until(lambda: driver.clock.ms - start >= 5000, 6)
+    assert abs(copter.north - held) < 1e-6

@@ -146,6 +146,10 @@ def test_unknown_table_names_fail_the_action() -> None:
             "[percept p]\nmessage = HEARTBEAT\ninterval_ms = fast\n",
             "m.ini:3:15: interval_ms must be a number, not 'fast'",
         ),
+        (
+            "[action go]\ncommand = MAV_CMD_NAV_LAND\nrepeat_ms = 500\n",
+            "m.ini:3:1: repeat_ms is only for message actions (commands are resent until acknowledged)",
+        ),
         ("key = 1\n", "m.ini:1:1: key outside any section"),
         ("[action go\n", "m.ini:1:1: section header must end with ']'"),
         (

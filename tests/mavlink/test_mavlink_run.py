@@ -6,12 +6,13 @@ import threading
 import time
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from apxform.cli import cli
 from apxform.mavlink.bridge import DEFAULT_HOME
 from apxform.mavlink.kinematics import Copter
-from apxform.mavlink.vehicle import SimVehicle
+from apxform.mavlink.vehicle import Faults, SimVehicle
 
 EXAMPLE = Path(__file__).parents[2] / "examples" / "single_uav" / "single_uav.mas2j"
 
@@ -95,3 +96,18 @@ def test_an_unusable_vehicle_url_is_an_error_not_a_traceback() -> None:
     code, lines = run(str(EXAMPLE), "--vehicle", "udpin:192.0.2.1:14550")
     assert code == 2
     assert lines[-1].startswith("error: cannot open vehicle 'udpin:192.0.2.1:14550': ")
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_example_completes_with_twenty_percent_packet_loss(seed: int) -> None:
+    from apxform.interpreter.clock import VirtualClock
+    from apxform.interpreter.project import build_mas, specs_from_mas2j
+    from apxform.mavlink.bridge import create_environment
+
+    _, specs = specs_from_mas2j(str(EXAMPLE))
+    clock = VirtualClock()
+    env = create_environment(["sim"], ["uav"], clock, faults=Faults(packet_loss=0.2, seed=seed))
+    lines: list[str] = []
+    mas = build_mas(specs, clock=clock, env=env, output=lambda agent, text: lines.append(text))
+    assert mas.run(max_cycles=100_000) == "stopMAS"
+    assert lines[-1] == "landed and disarmed: mission complete"
