@@ -122,7 +122,12 @@ class BeliefBase:
         for i, e in enumerate(entries):
             if type(e) is not Struct:
                 continue
-            if all(_has(e.annots, a) for a in annots):
+            ok = True
+            for a in annots:
+                if not _has(e.annots, a):
+                    ok = False
+                    break
+            if ok:
                 kept = tuple(x for x in e.annots if not _has(annots, x))
                 if any(is_source(x) for x in kept):
                     entries[i] = e.with_annots(kept)

@@ -313,10 +313,17 @@ def compile_context(ctx: Term) -> Any:
             for e in entries:
                 if type(e) is not Struct:
                     raise _Fallback
+            args = c.args
+            last = i + 1 == n
             for e in list(entries) if len(entries) > 1 else entries:
                 fact = e if e.ground else rename(e, {})
                 mark = len(trail)
-                if all(unify(x, y, b, trail) for x, y in zip(c.args, fact.args)) and search(i + 1, b, trail):
+                ok = True
+                for x, y in zip(args, fact.args):
+                    if not unify(x, y, b, trail):
+                        ok = False
+                        break
+                if ok and (last or search(i + 1, b, trail)):
                     return True
                 undo(b, trail, mark)
             return False
