@@ -33,8 +33,9 @@ from apxform.directives.shapes import (
     UnsupportedAnnotation,
     entry_annotations,
 )
-from apxform.directives.terms import walk_term
+from apxform.directives.terms import map_vars, walk_term, with_annots
 from apxform.syntax.ast import (
+    BinOp,
     Body,
     BodyLiteral,
     Directive,
@@ -48,6 +49,7 @@ from apxform.syntax.ast import (
     Rule,
     Span,
     Trigger,
+    UnOp,
     Var,
 )
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error, warning
@@ -151,6 +153,8 @@ class _Rewrite:
             if isinstance(p.trigger.literal, Literal)
         }
         self.annotated = self._annotated_goals()
+        #: predicate indicator -> a literal of it that some reveal needs
+        self.revealed: dict[tuple, Literal] = {}
         self.ap_plan_keys = {
             goal_key(p.trigger.literal)
             for p in self.all_plans
@@ -386,6 +390,7 @@ class _Rewrite:
         for literal in found:
             if goal_key(literal.literal) in self.ap_plan_keys:
                 kept.append(literal)
+                self.revealed.setdefault(goal_key(literal.literal), literal.literal)
                 continue
             self.diagnostics.append(
                 warning(
@@ -395,6 +400,49 @@ class _Rewrite:
                 )
             )
         return tuple(kept)
+
+    def _no_op_reveals(self) -> list[Plan]:
+        """``+?b(A1..)[ap] : not (b(t..) = b(A1..)) & ... .`` where no AP plan may be relevant.
+
+        Revealing a literal that no AP plan is relevant to is a no-op (AP-SEMANTICS.md
+        section 1), but Jason fails a test goal without a relevant plan. When every AP
+        plan of a predicate has constant arguments, this last plan answers exactly the
+        reveals none of them is relevant to.
+        """
+        plans = []
+        for key, literal in self.revealed.items():
+            ap_plans = [
+                p
+                for p in self.all_plans
+                if is_ap_plan(p)
+                and isinstance(p.trigger.literal, Literal)
+                and goal_key(p.trigger.literal) == key
+            ]
+            if any(_general_test_plan(p) for p in ap_plans):
+                continue
+            args = tuple(Var(f"A{i + 1}") for i in range(literal.arity))
+            event = Literal(
+                literal.functor, args, negated=literal.negated, namespace=literal.namespace
+            )
+            tests = []
+            for plan in ap_plans:
+                pattern = plan.trigger.literal
+                renamed = map_vars(
+                    Literal(
+                        pattern.functor,
+                        pattern.args,
+                        negated=pattern.negated,
+                        namespace=pattern.namespace,
+                    ),
+                    lambda v: Var("_") if v.is_anonymous else Var(f"P_{v.name}"),
+                )
+                tests.append(UnOp("not", BinOp("=", renamed, event)))
+            context = tests[0]
+            for test in tests[1:]:
+                context = BinOp("&", context, test)
+            trigger = Trigger("+", "test", with_annots(event, Literal("ap")))
+            plans.append(Plan(trigger, context=context))
+        return plans
 
     def _forward(self, key: tuple, plans: list[GoalPlan]) -> bool:
         """Whether the goal's annotations must travel through the generated chain."""
@@ -493,6 +541,9 @@ class _Rewrite:
                 items.append(plan)
                 provenance.append(None)
             needs |= shape.needs
+        for plan in self._no_op_reveals():
+            items.append(plan)
+            provenance.append(None)
         for item in common_items(frozenset(needs), self.runtime):
             items.append(item)
             if isinstance(item, Plan):
@@ -509,6 +560,20 @@ class _Rewrite:
             elif isinstance(item, Directive) and item.included is not None:
                 result.extend(self._included(item.included.items))
         return result
+
+
+def _general_test_plan(plan: Plan) -> bool:
+    """An AP plan relevant to every reveal of its predicate: distinct variable arguments."""
+    literal = plan.trigger.literal
+    if not isinstance(literal, Literal):
+        return True
+    names = []
+    for arg in literal.args:
+        if not isinstance(arg, Var):
+            return False
+        if not arg.is_anonymous:
+            names.append(arg.name)
+    return len(names) == len(set(names))
 
 
 def _all_items(items) -> list[Item]:
