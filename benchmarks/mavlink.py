@@ -9,7 +9,7 @@
 3. Vehicles served per process at 10 Hz telemetry: N embedded vehicles, each
    streaming its percept messages at 10 Hz to its own bridge link, advanced
    one simulated second; the process keeps up with real time while that
-   takes under a wall second. Baseline: the vehicles alone (telemetry sent,
+   takes under a second of CPU. Baseline: the vehicles alone (telemetry sent,
    nobody decoding it).
 
 Run: ``.venv/bin/python benchmarks/mavlink.py [--quick]``.
@@ -119,9 +119,10 @@ def raw_round_trip(samples: int) -> list[float]:
 # ---------------------------------------------------------------- 2. mission
 
 
-def mission() -> tuple[float, float]:
-    """(wall seconds, virtual seconds) of GUIDED, arm, takeoff, waypoint, RTL, landed."""
+def mission() -> tuple[float, float, float]:
+    """(wall s, CPU s, virtual s) of GUIDED, arm, takeoff, waypoint, RTL, landed."""
     wall = time.perf_counter()
+    cpu = time.process_time()
     clock = Clock()
     env = create_environment(["sim"], ["uav"], clock)
     env.start(["uav"], clock)
@@ -148,7 +149,7 @@ def mission() -> tuple[float, float]:
     )
     virtual = clock.ms / 1000.0
     env.stop()
-    return time.perf_counter() - wall, virtual
+    return time.perf_counter() - wall, time.process_time() - cpu, virtual
 
 
 # ---------------------------------------------------------------- 3. vehicles per process
@@ -162,7 +163,10 @@ def ten_hz_manifest() -> Manifest:
 
 
 def serve(count: int, with_bridge: bool) -> float:
-    """Wall seconds to advance ``count`` vehicles by one simulated second at 10 Hz telemetry."""
+    """CPU seconds to advance ``count`` vehicles by one simulated second at 10 Hz telemetry.
+
+    CPU rather than wall time: the capacity of one process, whatever else the machine runs.
+    """
     manifest = ten_hz_manifest()
     if with_bridge:
         clock = Clock()
@@ -170,11 +174,11 @@ def serve(count: int, with_bridge: bool) -> float:
         env = create_environment(["sim"], agents, clock, manifest=manifest)
         env.start(agents, clock)
         run_until(env, clock, lambda: clock.ms >= 5000, 10_000)  # streams set up
-        wall = time.perf_counter()
+        cpu = time.process_time()
         run_until(env, clock, lambda: clock.ms >= 6000, 10_000)
         for agent in agents:
             env.perceive(agent)
-        elapsed = time.perf_counter() - wall
+        elapsed = time.process_time() - cpu
         env.stop()
         return elapsed
     # Baseline: the same vehicles and streams, asked for by a bare socket that never decodes.
@@ -191,12 +195,12 @@ def serve(count: int, with_bridge: bool) -> float:
             sink.sendto(request.pack(gcs), vehicle.address)
         vehicle.advance_to(0.0)
     _drain(sink)
-    wall = time.perf_counter()
+    cpu = time.process_time()
     for tick in range(1, 11):
         for vehicle in vehicles:
             vehicle.advance_to(tick * 100.0)
         _drain(sink)
-    elapsed = time.perf_counter() - wall
+    elapsed = time.process_time() - cpu
     for vehicle in vehicles:
         vehicle.close()
     sink.close()
@@ -226,13 +230,14 @@ def main() -> None:
     print(f"  bridge + embedded vehicle  {bridge:8.0f} us")
     print(f"  bare pymavlink over UDP    {raw:8.0f} us   ratio {bridge / raw:.1f}x")
 
-    wall, virtual = mission()
+    wall, cpu, virtual = mission()
     print("single-UAV mission, virtual clock, full speed-up:")
     print(
-        f"  mission time {virtual:6.1f} s   wall time {wall:6.3f} s   speed-up {virtual / wall:.0f}x"
+        f"  mission time {virtual:6.1f} s   wall time {wall:6.3f} s (CPU {cpu:.3f} s)"
+        f"   speed-up {virtual / wall:.0f}x"
     )
 
-    print("vehicles advanced one simulated second at 10 Hz telemetry (wall seconds):")
+    print("vehicles advanced one simulated second at 10 Hz telemetry (CPU seconds):")
     print("  vehicles   bridge+vehicles   vehicles alone   ratio   real-time capacity")
     for count in (1, 10, 50) if args.quick else (1, 10, 50, 100, 200):
         with_bridge = serve(count, True)
