@@ -106,96 +106,75 @@ def _option(name: str) -> click.Option:
     help="where { include(...) } files are looked for (repeatable)",
 )
 @click.option("-q", "--quiet", is_flag=True, help="do not print warnings")
-def transform(
-    files: tuple[str, ...],
-    approach: int | None,
-    annotation: str | None,
-    mode: str | None,
-    context: str | None,
-    expiry: str | None,
-    order: str | None,
-    runtime: str,
-    output: str | None,
-    out_dir: str | None,
-    in_place: bool,
-    check: bool,
-    show_diff: bool,
-    mas2j: str | None,
-    include_paths: tuple[str, ...],
-    quiet: bool,
-) -> None:
+def transform(**params: object) -> None:
     """Rewrite Jason agent programs so a stock reasoning cycle performs active perception.
 
     FILES are AgentSpeak sources ('-' reads stdin). The approach comes from --approach
     and the option flags, else from the program's { begin ap(N) } blocks or the
     .mas2j directive `apply_ap = active_perception.DirectiveN;`.
     """
-    flags = {
-        "annotation": annotation,
-        "mode": mode,
-        "context": context,
-        "expiry": expiry,
-        "order": order,
-    }
     try:
-        status = run(
-            files,
-            approach,
-            flags,
-            runtime,
-            output,
-            out_dir,
-            in_place,
-            check,
-            show_diff,
-            mas2j,
-            include_paths,
-            quiet,
-        )
+        status = run(Request(**params))  # type: ignore[arg-type]
     except UsageProblem as exc:
         click.echo(f"apxform: error: {exc}", err=True)
         sys.exit(2)
     sys.exit(status)
 
 
-def run(
-    files: tuple[str, ...],
-    approach: int | None,
-    flags: dict[str, str | None],
-    runtime: str,
-    output: str | None,
-    out_dir: str | None,
-    in_place: bool,
-    check: bool,
-    show_diff: bool,
-    mas2j: str | None,
-    include_paths: tuple[str, ...],
-    quiet: bool,
-) -> int:
+@dataclass(frozen=True, slots=True)
+class Request:
+    """The command line, one field per option."""
+
+    files: tuple[str, ...]
+    approach: int | None
+    annotation: str | None
+    mode: str | None
+    context: str | None
+    expiry: str | None
+    order: str | None
+    runtime: str
+    output: str | None
+    out_dir: str | None
+    in_place: bool
+    check: bool
+    show_diff: bool
+    mas2j: str | None
+    include_paths: tuple[str, ...]
+    quiet: bool
+
+    def flags(self) -> dict[str, str | None]:
+        """The explicit option flags, by option name."""
+        return {name: getattr(self, name) for name in CHOICES}
+
+
+def run(request: Request) -> int:
     """The command's work; returns the exit status."""
     from apxform.syntax.errors import DiagnosticError
 
+    r = request
     sources: dict[str, str] = {}
     try:
-        options = _options(approach, flags)
+        options = _options(r.approach, r.flags())
         extra_outputs: list[Output] = []
-        if mas2j is not None:
-            if files:
+        if r.mas2j is not None:
+            if r.files:
                 raise UsageProblem("give either --mas2j or FILES, not both")
-            jobs, project_options, extra_outputs = _mas2j_jobs(mas2j, out_dir, in_place, sources)
+            jobs, project_options, extra_outputs = _mas2j_jobs(
+                r.mas2j, r.out_dir, r.in_place, sources
+            )
             if options is None:
                 options = project_options
         else:
-            jobs = _jobs(files, output, out_dir, in_place, check or show_diff)
+            jobs = _jobs(r.files, r.output, r.out_dir, r.in_place, r.check or r.show_diff)
         outputs = [
-            _rewrite_one(job, options, runtime, include_paths, sources, quiet) for job in jobs
+            _rewrite_one(job, options, r.runtime, r.include_paths, sources, r.quiet) for job in jobs
         ]
         outputs.extend(extra_outputs)
     except DiagnosticError as exc:
         _report(exc.diagnostics, sources)
         return 2
-    if check or show_diff:
-        return _compare(outputs, show_diff)
+    if r.check or r.show_diff:
+        return _compare(outputs, r.show_diff)
     _write(outputs)
     return 0
 
