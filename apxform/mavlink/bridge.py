@@ -309,6 +309,8 @@ class _Link:
         pending = self.pending.get(msg.command)
         if pending is None or msg.result == mavlink.MAV_RESULT_IN_PROGRESS:
             return
+        if msg.target_system not in (0, GCS_SYSTEM_ID):
+            return  # the answer to another ground station's command
         del self.pending[msg.command]
         if msg.result == mavlink.MAV_RESULT_ACCEPTED:
             pending.done(True, None)
