@@ -21,6 +21,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from apxform.experiments.world import Position, World
+from apxform.interpreter.cycle import StopMAS
 from apxform.interpreter.environment import ActionDone, Clock, Environment, Percept
 from apxform.syntax.ast import Literal, Number
 
@@ -89,18 +90,16 @@ class SarEnvironment:
             return
 
         def vehicle_done(ok: bool, reason: Literal | None) -> None:
-            if ok:
-                error = self._world_action(agent, action)
-                if error is not None:
-                    done(False, Literal("reason", (Literal(error.replace(" ", "_")),)))
-                    return
-            done(ok, reason)
+            error = self._world_action(agent, action) if ok else None
+            if error is not None:
+                done(False, Literal("reason", (Literal(error.replace(" ", "_")),)))
+            else:
+                done(ok, reason)
 
         self.inner.act(agent, action, vehicle_done)
 
     def perceive(self, agent: str) -> list[Percept]:
         """Telemetry (in the mission frame) and camera percepts since the last call."""
-        self._collect()
         buffer = self._buffers.get(agent)
         if not buffer:
             return []
@@ -109,12 +108,17 @@ class SarEnvironment:
         return percepts
 
     def step(self, now: float) -> None:
-        """Fly the vehicles to ``now``, then let the world react to where they are."""
+        """Fly the vehicles to ``now``, then let the world react to where they are.
+
+        Raises :class:`StopMAS` once the mission is over, which ends the run.
+        """
         self._now = now
         self.inner.step(now)
         self._collect()
         self.world.step(now - self._t0, self.positions)
         self._collect_world()
+        if self.finished():
+            raise StopMAS()
 
     def next_wakeup(self) -> float | None:
         """The earliest of the vehicles' next telemetry and the world's next event."""

@@ -49,9 +49,8 @@ class Scenario:
     title: str
     table: str
     comm_range: float | None
-    scout: tuple[str, str]
-    """Agent files (without AP, with AP), relative to ``examples/sar/``."""
-    rescuer: tuple[str, str]
+    projects: tuple[str, str]
+    """The ``.mas2j`` projects (without AP, with AP) in ``examples/sar/``."""
     columns: tuple[str, ...]
     """Configuration columns shown in the table: ``setup``, ``ap``, ``victim_lifetime``,
     ``rescuer_range_lifetime``."""
@@ -78,8 +77,7 @@ SCENARIO1 = Scenario(
     title="Scenario 1: victims drown; AP on the victim's position before dropping a buoy",
     table="Table 5.7",
     comm_range=None,
-    scout=("scout.asl", "scout.asl"),
-    rescuer=("rescuer.asl", "rescuer_ap_victim.asl"),
+    projects=("scenario1.mas2j", "scenario1_ap.mas2j"),
     columns=("setup", "ap", "victim_lifetime"),
     rows=(
         Row(1, None, 1, thesis=_t((2.80, 0.45, 3), (6.00, 0.00, 6), 0.5)),
@@ -96,8 +94,7 @@ SCENARIO2 = Scenario(
     title="Scenario 2: 10 m radio range; AP on being in range before sending",
     table="Table 5.8",
     comm_range=10.0,
-    scout=("scout.asl", "scout_ap.asl"),
-    rescuer=("rescuer.asl", "rescuer_ap_range.asl"),
+    projects=("scenario2.mas2j", "scenario2_ap.mas2j"),
     columns=("ap", "rescuer_range_lifetime"),
     rows=(
         Row(1, None, None, thesis=_t((1.80, 0.45, 2), (1.80, 0.45, 2), 1.00)),
@@ -141,8 +138,7 @@ SCENARIO3 = Scenario(
     title="Scenario 3: victims drown and 10 m radio range; both APs",
     table="Table 5.9",
     comm_range=10.0,
-    scout=("scout.asl", "scout_ap.asl"),
-    rescuer=("rescuer.asl", "rescuer_ap.asl"),
+    projects=("scenario3.mas2j", "scenario3_ap.mas2j"),
     columns=("setup", "ap", "rescuer_range_lifetime"),
     rows=tuple(
         Row(

@@ -24,9 +24,9 @@ from apxform.syntax.ast import Literal, Number
 
 Position = tuple[float, float, float]
 
-EPSILON_MS = 1e-6
-"""Times closer than this are the same instant: a caller converting between clock
-time and mission time may lose the last bit of a due time."""
+EPSILON_MS = 0.01
+"""Times closer than this are the same instant: converting between clock time (epoch
+milliseconds, about 1.6e12, whose last bit is 2.4e-4 ms) and mission time rounds."""
 
 VICTIM_POSITIONS: tuple[tuple[str, float, float], ...] = (
     ("v1", -7.0, 5.5),

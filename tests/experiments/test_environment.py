@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import random
 
+import pytest
+
 from apxform.experiments.environment import MissionEnd, SarEnvironment
 from apxform.experiments.fleet import InProcessFleet, VehicleSpec
 from apxform.experiments.world import VictimSpec, World, WorldConfig
+from apxform.interpreter.cycle import StopMAS
 from apxform.interpreter.environment import Percept
 from apxform.mavlink.kinematics import Limits
 from apxform.syntax.ast import Literal, Number, String
@@ -136,9 +139,10 @@ def test_mission_ends_when_scout_landed_and_all_quiet() -> None:
     take_off(env, clock, "scout", 3.0)
     assert not env.finished()
     act(env, "scout", lit("land"))
-    run(env, clock, 8000)
-    assert not env.finished() or env.mission_time() > 8000
-    run(env, clock, 2500)
+    run(env, clock, 7000)  # landed after about 6 s, quiet for 1 s: not yet
+    assert not env.finished()
+    with pytest.raises(StopMAS):
+        run(env, clock, 2000)
     assert env.finished()
 
 
