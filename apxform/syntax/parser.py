@@ -1,9 +1,12 @@
 """Parse Jason AgentSpeak source text into :mod:`apxform.syntax.ast` nodes.
 
 The grammar is ``grammars/agentspeak.lark`` (shipped in the wheel as
-``apxform/grammars/agentspeak.lark``); lark builds the AST with an inline
-transformer during the LALR parse, so no parse tree is ever built. The
-parse tables are cached in the user's cache directory.
+``apxform/grammars/agentspeak.lark``). lark computes its LALR(1) tables
+(cached on disk, see :mod:`apxform.syntax.tables`); this module scans the
+text and runs those tables, calling a :class:`~apxform.syntax.builder.Builder`
+method at every reduction, so the AST is built during the parse and no parse
+tree exists. Like lark's contextual lexer, the scanner takes a keyword or a
+multi-character operator as such only where the grammar accepts it.
 
 Syntax errors are raised as :class:`~apxform.syntax.errors.DiagnosticError`
 with every error found in the text (the parser resynchronises at the next
@@ -12,439 +15,166 @@ with every error found in the text (the parser resynchronises at the next
 
 from __future__ import annotations
 
+import gc
 import os
 import re
 import threading
-from collections.abc import Sequence
-from pathlib import Path
-
-from lark import Lark, Token
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
-from lark.parsers.lalr_interactive_parser import InteractiveParser
-from lark.parsers.lalr_parser_state import ParserState
+from collections.abc import Callable, Sequence
 
 from apxform.syntax import ast
-from apxform.syntax.ast import (
-    Belief,
-    BinOp,
-    Body,
-    BodyLiteral,
-    Directive,
-    DirectiveBlock,
-    For,
-    Fork,
-    If,
-    InitialGoal,
-    ListTerm,
-    Literal,
-    Number,
-    Plan,
-    Program,
-    Rule,
-    Span,
-    String,
-    Trigger,
-    UnOp,
-    Var,
-    While,
-)
+from apxform.syntax.ast import Body, Plan, Program, Span, Trigger
+from apxform.syntax.builder import Builder, BuildError
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error
+from apxform.syntax.tables import Tables, grammar_text, load_tables
 
 __all__ = ["grammar_text", "parse_body", "parse_file", "parse_plan", "parse_program", "parse_term"]
 
-_TRIGGER_TYPES = {"!": "achieve", "?": "test"}
-_ESCAPE = re.compile(r"\\(.)")
 _MAX_ERRORS = 20
+# regular-expression terminals, in the order the scanner tries them (NUMBER before ATOM: `.5`)
+_SCANNED = ("NUMBER", "ATOM", "VAR", "UNNAMEDVAR", "STRING")
+_SKIP = r"[ \t\r\n\f]+|//[^\n]*|(?s:/\*.*?\*/)"
 
 
-def _unescape(text: str) -> str:
-    """Jason turns only ``\\"`` and ``\\n`` into characters; other pairs stay as written."""
-    if "\\" not in text:
-        return text
-
-    def one(match: re.Match[str]) -> str:
-        ch = match.group(1)
-        if ch == '"':
-            return '"'
-        if ch == "n":
-            return "\n"
-        return match.group(0)
-
-    return _ESCAPE.sub(one, text)
+class _ScanError(Exception):
+    def __init__(self, pos: int, states: list, values: list) -> None:
+        self.pos = pos
+        self.states = states
+        self.values = values
 
 
-class _Tag(tuple):
-    """A tagged part of a plan (``("context", term)``) passed between callbacks."""
-
-    __slots__ = ()
-
-
-class _Args:
-    """The argument list of a literal, as returned by the ``args`` callback."""
-
-    __slots__ = ("items", "span")
-
-    def __init__(self, items: tuple, span: Span) -> None:
-        self.items = items
-        self.span = span
+class _ParseError(Exception):
+    def __init__(self, token: tuple, states: list, values: list) -> None:
+        self.token = token
+        self.states = states
+        self.values = values
 
 
-class _Builder:
-    """Lark inline-transformer callbacks: each builds one AST node with its span."""
+class _Parser:
+    """The LALR driver: scanner, shift/reduce loop, builder calls."""
 
-    def __init__(self) -> None:
-        self.file = "<string>"
-        self.text = ""
+    def __init__(self, tables: Tables) -> None:
+        self.tables = tables
+        self.builder = Builder()
+        punctuation = sorted(tables.punctuation, key=len, reverse=True)
+        groups = [f"(?P<ws>{_SKIP})"]
+        groups += [f"(?P<{name}>{tables.patterns[name]})" for name in _SCANNED]
+        groups.append("(?P<P>" + "|".join(re.escape(p) for p in punctuation) + ")")
+        self.scan = re.compile("|".join(groups)).match
+        self.rules: list[tuple[Callable[[list], object] | None, int, str]] = [
+            (getattr(self.builder, name) if name else None, size, origin)
+            for name, size, origin in tables.rules
+        ]
 
-    # ------------------------------------------------------------ spans
-
-    def _span(self, first: object, last: object) -> Span:
-        if type(first) is Token:
-            start, line, column = first.start_pos, first.line, first.column
-        else:
-            s = first.span  # type: ignore[attr-defined]
-            start, line, column = s.start, s.line, s.column
-        if type(last) is Token:
-            end, end_line, end_column = last.end_pos, last.end_line, last.end_column
-        else:
-            s = last.span  # type: ignore[attr-defined]
-            end, end_line, end_column = s.end, s.end_line, s.end_column
-        return Span(self.file, start, end, line, column, end_line, end_column)  # type: ignore[arg-type]
-
-    def _whole(self, children: list) -> Span | None:
-        first = next((c for c in children if _spanned(c)), None)
-        if first is None:
-            return None
-        last = next(c for c in reversed(children) if _spanned(c))
-        return self._span(first, last)
-
-    # ------------------------------------------------------------ program
-
-    def start(self, children: list) -> list:
-        return children
-
-    def belief(self, c: list) -> Belief:
-        return Belief(c[0], span=self._span(c[0], c[-1]))
-
-    def rule(self, c: list) -> Rule:
-        end = c[3] if len(c) > 3 else c[2]
-        return Rule(c[0], c[2], span=self._span(c[0], end))
-
-    def initial_goal(self, c: list) -> InitialGoal:
-        return InitialGoal(c[1], c[0].value, span=self._span(c[0], c[2]))
-
-    def directive(self, c: list) -> Directive:
-        args = c[2].items if isinstance(c[2], _Args) else ()
-        return Directive(_atom_text(c[1])[0], args, span=self._span(c[0], c[-1]))
-
-    def directive_block(self, c: list) -> DirectiveBlock:
-        name = _atom_text(c[2])[0]
-        i = 3
-        args: tuple = ()
-        if isinstance(c[3], _Args):
-            args = c[3].items
-            i = 4
-        items = tuple(x for x in c[i + 1 : -3])
-        return DirectiveBlock(name, args, items, span=self._span(c[0], c[-1]))
-
-    # ------------------------------------------------------------ plans
-
-    def plan(self, c: list) -> Plan:
-        label = None
-        context = goal = None
-        body = Body()
-        subplans = None
-        trigger = None
-        for x in c:
-            if type(x) is _Tag:
-                kind = x[0]
-                if kind == "context":
-                    context = x[1]
-                elif kind == "goal":
-                    goal = x[1]
-                elif kind == "body":
-                    body = x[1]
+    def run(self, text: str, start: str) -> object:
+        """Parse ``text`` from the ``start`` symbol; raises ``_ScanError``, ``_ParseError``,
+        ``BuildError``."""
+        actions = self.tables.actions
+        gotos = self.tables.gotos
+        rules = self.rules
+        punctuation = self.tables.punctuation
+        keywords = self.tables.keywords
+        scan = self.scan
+        end_state = self.tables.ends[start]
+        states = [self.tables.starts[start]]
+        values: list = []
+        push_state = states.append
+        push_value = values.append
+        pos = 0
+        n = len(text)
+        line = 1
+        line_start = 0
+        while True:
+            row = actions[states[-1]]
+            if pos < n:
+                m = scan(text, pos)
+                if m is None:
+                    raise _ScanError(pos, states, values)
+                kind = m.lastgroup
+                end = m.end()
+                if kind == "ws":
+                    newlines = text.count("\n", pos, end)
+                    if newlines:
+                        line += newlines
+                        line_start = text.rfind("\n", pos, end) + 1
+                    pos = end
+                    continue
+                value = m.group()
+                if kind == "P":
+                    kind = punctuation[value]
+                    if kind not in row:
+                        # `X--1`: take the longest operator the grammar accepts here
+                        for k in range(len(value) - 1, 0, -1):
+                            shorter = punctuation.get(value[:k])
+                            if shorter is not None and shorter in row:
+                                kind, value, end = shorter, value[:k], pos + k
+                                break
+                elif kind == "ATOM":
+                    keyword = keywords.get(value)
+                    if keyword is not None and keyword in row:
+                        kind = keyword
+                token = (kind, value, pos, line, pos - line_start + 1)
+                pos = end
+            else:
+                kind = "$END"
+                token = (kind, "", n, line, n - line_start + 1)
+            while True:
+                action = row.get(kind)
+                if action is None:
+                    raise _ParseError(token, states, values)
+                if action >= 0:
+                    push_state(action)
+                    push_value(token)
+                    break
+                method, size, origin = rules[-1 - action]
+                if method is None:
+                    # a `?rule` with one child: the value stays, only the state changes
+                    states.pop()
+                elif size:
+                    children = values[-size:]
+                    del values[-size:]
+                    del states[-size:]
+                    push_value(method(children))
                 else:
-                    subplans = x[1]
-            elif type(x) is Trigger:
-                trigger = x
-            elif type(x) is Literal or type(x) is Var:
-                label = x
-        end = c[-1][-1] if type(c[-1]) is _Tag else c[-1]  # a tag's last value has a span
-        return Plan(trigger, context, body, label, goal, subplans, span=self._span(c[0], end))  # type: ignore[arg-type]
+                    push_value(method([]))
+                push_state(gotos[states[-1]][origin])
+                if kind == "$END" and states[-1] == end_state:
+                    return values[-1]
+                row = actions[states[-1]]
 
-    def label(self, c: list) -> Literal | Var:
-        if type(c[1]) is Var:
-            return c[1]
-        if type(c[1]) is ListTerm:
-            return Literal("", (), c[1].items, annots_tail=c[1].tail, span=self._span(c[0], c[-1]))
-        functor, quoted = _atom_text(c[1])
-        args: tuple = ()
-        annots: tuple = ()
-        tail = None
-        for x in c[2:]:
-            if type(x) is _Args:
-                args = x.items
-            else:
-                annots, tail = x.items, x.tail
-        return Literal(functor, args, annots, annots_tail=tail, quoted=quoted,
-                       span=self._span(c[0], c[-1]))
-
-    def trigger(self, c: list) -> Trigger:
-        if len(c) == 3:
-            return Trigger(c[0].value, _TRIGGER_TYPES[c[1].value], c[2], span=self._span(c[0], c[2]))
-        return Trigger(c[0].value, "belief", c[1], span=self._span(c[0], c[1]))
-
-    def context(self, c: list) -> _Tag:
-        return _Tag(("context", c[1]))
-
-    def goal_condition(self, c: list) -> _Tag:
-        return _Tag(("goal", c[1]))
-
-    def plan_body(self, c: list) -> _Tag:
-        body = c[1]
-        if body.span is None:
-            body = Body((), span=self._span(c[0], c[0]))
-        return _Tag(("body", body))
-
-    def subplans(self, c: list) -> _Tag:
-        return _Tag(("subplans", tuple(c[1:-1]), c[-1]))
-
-    # ------------------------------------------------------------ bodies
-
-    def body(self, c: list) -> Body:
-        formulas = tuple(x for x in c if type(x) is not Token)
-        return Body(formulas, span=self._whole(c))
-
-    def body_only(self, c: list) -> Body:
-        return c[0]
-
-    def term_only(self, c: list) -> object:
-        return c[0]
-
-    def group(self, c: list) -> Body:
-        return Body(c[1].formulas, span=self._span(c[0], c[2]))
-
-    block = group
-
-    def fork(self, c: list) -> Fork:
-        node: Fork | None = None
-        branches = [_as_branch(c[0])]
-        op = c[1].value
-        for i in range(1, len(c), 2):
-            this_op = c[i].value
-            if this_op != op:
-                node = Fork(op, tuple(branches), span=self._span(c[0], c[i - 1]))
-                branches = [Body((node,), span=node.span)]
-                op = this_op
-            branches.append(_as_branch(c[i + 1]))
-        return Fork(op, tuple(branches), span=self._span(c[0], c[-1]))
-
-    def op_formula(self, c: list) -> BodyLiteral:
-        return BodyLiteral(c[0].value, c[1], span=self._span(c[0], c[1]))
-
-    def expr_formula(self, c: list) -> BodyLiteral:
-        return BodyLiteral("", c[0], span=c[0].span)
-
-    def if_(self, c: list) -> If:
-        branches = [(c[2], c[4])]
-        else_body = None
-        for x in c[5:]:
-            if type(x) is Body:
-                else_body = x
-            else:
-                branches.append(x)
-        last = else_body if else_body is not None else branches[-1][1]
-        return If(tuple(branches), else_body, span=self._span(c[0], last))
-
-    def elif_(self, c: list) -> tuple:
-        return (c[2], c[4])
-
-    def else_(self, c: list) -> Body:
-        return c[1]
-
-    def while_(self, c: list) -> While:
-        return While(c[2], c[4], span=self._span(c[0], c[4]))
-
-    def for_(self, c: list) -> For:
-        return For(c[2], c[4], span=self._span(c[0], c[4]))
-
-    # ------------------------------------------------------------ code terms
-
-    def code_empty(self, c: list) -> Body:
-        return Body((), span=self._span(c[0], c[1]))
-
-    def code_plan(self, c: list) -> Plan:
-        return self.plan(c)
-
-    def code_trigger(self, c: list) -> Trigger:
-        t = c[1]
-        return Trigger(t.op, t.type, t.literal, span=self._span(c[0], c[2]))
-
-    def code_rule(self, c: list) -> Rule:
-        return Rule(c[1], c[3], span=self._span(c[0], c[4]))
-
-    def code_body(self, c: list) -> Body:
-        formulas: list = []
-        for x in c[1:-1]:
-            if type(x) is Body and x is not c[1]:
-                formulas.extend(x.formulas)
-            elif type(x) is not Token:
-                formulas.append(x)
-        return Body(tuple(formulas), span=self._span(c[0], c[-1]))
-
-    def belief_trigger(self, c: list) -> BodyLiteral:
-        return BodyLiteral(c[0].value, c[1], span=self._span(c[0], c[1]))
-
-    # ------------------------------------------------------------ terms
-
-    def binop(self, c: list) -> BinOp:
-        return BinOp(c[1].value, c[0], c[2], span=self._span(c[0], c[2]))
-
-    def unop(self, c: list) -> UnOp | Number:
-        op = c[0].value
-        operand = c[1]
-        if op == "-" and type(operand) is Number and operand.value >= 0:
-            # `-2` is a negative number, `-(2)` a negation: look at what lies between
-            gap = self.text[c[0].end_pos : operand.span.start]  # type: ignore[union-attr]
-            if "(" not in gap:
-                return Number(-operand.value, span=self._span(c[0], operand))
-        return UnOp(op, operand, span=self._span(c[0], operand))
-
-    def paren(self, c: list) -> object:
-        return c[1]
-
-    def number(self, c: list) -> Number:
-        tok = c[0]
-        text = tok.value
-        value: int | float = int(text) if text.isdigit() else float(text)
-        return Number(value, span=self._span(tok, tok))
-
-    def string(self, c: list) -> String:
-        tok = c[0]
-        return String(_unescape(tok.value[1:-1]), span=self._span(tok, tok))
-
-    def literal(self, c: list) -> Literal:
-        namespace = None
-        negated = False
-        i = 0
-        first = c[0]
-        if first.type != "ATOM" or (len(c) > 1 and type(c[1]) is Token and c[1].value == "::"):
-            # namespace and/or strong negation before the predicate
-            if first.value == "::":
-                namespace = ""
-                i = 1
-            elif first.value != "~":
-                namespace = _atom_text(first)[0] if first.type == "ATOM" else first.value
-                i = 2
-            if c[i].value == "~":
-                negated = True
-                i += 1
-        functor, quoted = _atom_text(c[i])
-        args: tuple = ()
-        annots: tuple = ()
-        tail = None
-        for x in c[i + 1 :]:
-            if type(x) is _Args:
-                args = x.items
-            else:
-                annots, tail = x.items, x.tail
-        return Literal(functor, args, annots, negated, namespace, tail, quoted,
-                       span=self._span(first, c[-1]))
-
-    def args(self, c: list) -> _Args:
-        return _Args(tuple(c[1::2]), self._span(c[0], c[-1]))
-
-    def var(self, c: list) -> Var:
-        tok = c[0]
-        if len(c) == 1:
-            return Var(tok.value, span=self._span(tok, tok))
-        annots = c[1]
-        return Var(tok.value, annots.items, annots.tail, span=self._span(tok, annots))
-
-    def list(self, c: list) -> ListTerm:
-        if len(c) == 2:
-            return ListTerm((), None, span=self._span(c[0], c[1]))
-        items = []
-        tail = None
-        i = 1
-        n = len(c) - 1
-        while i < n:
-            items.append(c[i])
-            sep = c[i + 1]
-            if sep.value == "|":
-                tail = c[i + 2]
-                break
-            i += 2
-        return ListTerm(tuple(items), tail, span=self._span(c[0], c[-1]))
-
-
-def _spanned(x: object) -> bool:
-    return type(x) is Token or getattr(x, "span", None) is not None
-
-
-def _atom_text(tok: Token) -> tuple[str, bool]:
-    text = tok.value
-    if text.startswith("'"):
-        return text[1:-1], True
-    return text, False
-
-
-def _as_branch(x: object) -> Body:
-    if type(x) is Body:
-        return x
-    return Body((x,), span=x.span)  # type: ignore[attr-defined]
-
-
-# ---------------------------------------------------------------- loading the grammar
-
-
-def grammar_text() -> str:
-    """The grammar: from the installed package, else from the source tree (editable install)."""
-    try:
-        from importlib.resources import files
-
-        return (files("apxform") / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
-    except (FileNotFoundError, ModuleNotFoundError, NotADirectoryError):
-        root = Path(__file__).resolve().parents[2]
-        return (root / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
-
-
-def _cache_path() -> str | bool:
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    directory = os.path.join(base, "apxform")
-    try:
-        os.makedirs(directory, exist_ok=True)
-    except OSError:
-        return False
-    if not os.access(directory, os.W_OK):
-        return False
-    import hashlib
-
-    import lark
-
-    key = hashlib.sha256((grammar_text() + lark.__version__).encode()).hexdigest()[:16]
-    return os.path.join(directory, f"agentspeak-{key}.lark-cache")
+    def acceptable(self, states: list, start: str) -> set[str]:
+        """The terminals that could come next after the parser's ``states`` stack."""
+        actions = self.tables.actions
+        gotos = self.tables.gotos
+        end_state = self.tables.ends[start]
+        found = set()
+        for terminal in actions[states[-1]]:
+            stack = list(states)
+            while True:
+                action = actions[stack[-1]].get(terminal)
+                if action is None:
+                    break
+                if action >= 0:
+                    found.add(terminal)
+                    break
+                _, size, origin = self.rules[-1 - action]
+                if size:
+                    del stack[-size:]
+                stack.append(gotos[stack[-1]][origin])
+                if terminal == "$END" and stack[-1] == end_state:
+                    found.add(terminal)
+                    break
+        return found
 
 
 _lock = threading.Lock()
-_builder = _Builder()
-_lark: Lark | None = None
+_instance: _Parser | None = None
 
 
-def _parser() -> Lark:
-    global _lark
-    if _lark is None:
-        _lark = Lark(
-            grammar_text(),
-            parser="lalr",
-            lexer="contextual",
-            transformer=_builder,
-            keep_all_tokens=True,
-            start=["start", "term_only", "body_only", "plan_only"],
-            cache=_cache_path(),
-        )
-    return _lark
+def _parser() -> _Parser:
+    global _instance
+    if _instance is None:
+        _instance = _Parser(load_tables())
+    return _instance
 
 
 # ---------------------------------------------------------------- errors
@@ -457,7 +187,6 @@ _TERMINAL_WORDS = {
     "UNNAMEDVAR": "'_'",
     "NUMBER": "a number",
     "STRING": "a string",
-    "DOT": "'.'",
     "$END": "end of input",
 }
 _TERM_STARTS = {"ATOM", "VAR", "NUMBER", "STRING", "UNNAMEDVAR"}
@@ -468,146 +197,106 @@ _OPERATORS = {"&", "|", "*", "+", "-", "/", "<", "=", ">", "**", "<=", "==", ">=
               "div", "mod"}
 
 
-class _NoLexer:
-    """Stands in for lark's lexer thread when asking a parser state what it accepts."""
-
-    _Token = Token
-
-
-def _acceptable(exc: UnexpectedInput, fallback: set[str]) -> set[str]:
-    """The terminals that could really come next (LALR lookaheads before reductions are wider)."""
-    parser = getattr(exc, "interactive_parser", None)
-    state = getattr(exc, "state", None)
-    try:
-        if parser is None and isinstance(state, ParserState):
-            parser = InteractiveParser(None, state, _NoLexer())
-        if parser is not None:
-            return set(parser.accepts())
-    except Exception:  # noqa: BLE001 - best effort: a worse message, never a crash
-        return fallback
-    return fallback
-
-
-def _expected_words(expected: set[str], lark: Lark, stack: list) -> tuple[str, ...]:
-    names = set(expected)
-    by_name = {t.name: t for t in lark.terminals}
-
-    def value(name: str) -> str | None:
-        terminal = by_name.get(name)
-        return terminal.pattern.value if terminal is not None and terminal.pattern.type == "str" \
-            else None
-
+def _expected_words(names: set[str], words_of: dict[str, str], values: list) -> tuple[str, ...]:
+    names = set(names)
     words: list[str] = []
     if _TERM_STARTS <= names:
-        names = {n for n in names - _TERM_STARTS if value(n) not in _TERM_PUNCTUATION}
+        names = {n for n in names - _TERM_STARTS if words_of.get(n) not in _TERM_PUNCTUATION}
         words.append("a term")
     elif {"ATOM", "VAR"} <= names:
         names = {n for n in names - {"ATOM", "VAR", "UNNAMEDVAR"}
-                 if value(n) not in _LITERAL_PUNCTUATION}
+                 if words_of.get(n) not in _LITERAL_PUNCTUATION}
         words.append("a literal or variable")
     elif "ATOM" in names:
-        names = {n for n in names - {"ATOM"} if value(n) not in _LITERAL_PUNCTUATION}
+        names = {n for n in names - {"ATOM"} if words_of.get(n) not in _LITERAL_PUNCTUATION}
         words.append("an atom")
-    if sum(1 for n in names if value(n) in _OPERATORS) >= 5:
-        names = {n for n in names if value(n) not in _OPERATORS}
+    if sum(1 for n in names if words_of.get(n) in _OPERATORS) >= 5:
+        names = {n for n in names if words_of.get(n) not in _OPERATORS}
         words.append("an operator")
     rest = []
     for name in names:
         if name == "DOT":
-            rest.append(f"'.' to end the {_component(stack)}")
+            rest.append(f"'.' to end the {_component(values)}")
         elif name in _TERMINAL_WORDS:
             rest.append(_TERMINAL_WORDS[name])
-        elif value(name) is not None:
-            rest.append(f"'{value(name)}'")
+        elif name in words_of:
+            rest.append(f"'{words_of[name]}'")
         else:
             rest.append(name.lower())
     return tuple(dict.fromkeys(words + sorted(rest, key=lambda w: (len(w), w))))
 
 
-def _component(stack: list) -> str:
-    for value in stack:
+def _component(values: list) -> str:
+    for value in values:
         if type(value) is Trigger:
             return "plan"
-        if type(value) is Token and value.value == ":-":
+        if type(value) is tuple and value[1] == ":-":
             return "rule"
     return "belief"
 
 
-def _describe(tok: Token) -> str:
-    if tok.type == "$END":
+def _describe(tok: tuple) -> str:
+    kind, value = tok[0], tok[1]
+    if kind == "$END":
         return "end of input"
-    kinds = {"ATOM": "atom", "VAR": "variable", "UNNAMEDVAR": "variable", "NUMBER": "number",
-             "STRING": "string"}
-    kind = kinds.get(tok.type)
-    if kind:
-        return f"{kind} {tok.value}" if tok.type != "ATOM" else f"atom '{tok.value}'"
-    return f"'{tok.value}'"
+    if kind == "ATOM":
+        return f"atom '{value}'"
+    kinds = {"VAR": "variable", "UNNAMEDVAR": "variable", "NUMBER": "number", "STRING": "string"}
+    if kind in kinds:
+        return f"{kinds[kind]} {value}"
+    return f"'{value}'"
 
 
-def _point(file: str, text: str, pos: int) -> Span:
+def _point(file: str, text: str, pos: int, length: int = 0) -> Span:
     pos = max(0, min(pos, len(text)))
     line = text.count("\n", 0, pos) + 1
     column = pos - (text.rfind("\n", 0, pos) + 1) + 1
-    return Span(file, pos, pos, line, column, line, column)
+    return Span(file, pos, pos + length, line, column, line, column + length)
 
 
-def _diagnose(exc: UnexpectedInput, file: str, text: str, lark: Lark) -> tuple[Diagnostic, int]:
-    """The diagnostic for one lark error, and the text offset where it happened."""
-    if isinstance(exc, UnexpectedCharacters):
-        pos = exc.pos_in_stream
-        ch = text[pos]
-        notes: tuple[str, ...] = ()
-        if ch == '"':
-            message = "unterminated string (strings end on the same line)"
-        elif text.startswith("/*", pos):
-            message = "unterminated comment '/*'"
-        elif ch == "." and pos + 1 < len(text) and (text[pos + 1].isalnum() or text[pos + 1] == "_"):
-            message = "unexpected atom '" + re.match(r"\.[\w.]*", text[pos:]).group(0) + "'"  # type: ignore[union-attr]
-            notes = (_DOT_NOTE,)
-        else:
-            message = f"unexpected character {ch!r}"
-        stack = _stack(exc)
-        expected = _expected_words(_acceptable(exc, set(exc.allowed or ())), lark, stack)
-        return error(message, _point(file, text, pos), expected, notes), pos
-    if isinstance(exc, UnexpectedToken):
-        tok = exc.token
-        stack = _stack(exc)
-        expected = _expected_words(_acceptable(exc, set(exc.expected)), lark, stack)
-        if tok.type == "$END":
-            pos = len(text)
-            return error("unexpected end of input", _point(file, text, pos), expected), pos
-        pos = tok.start_pos
-        span = Span(file, pos, tok.end_pos, tok.line, tok.column, tok.end_line, tok.end_column)
-        notes: tuple[str, ...] = ()
-        previous = _last_line(stack)
-        if any(word.startswith("'.'") for word in expected) and previous and previous < tok.line:
-            notes = (f"is a '.' missing at the end of line {previous}?",)
-        if tok.type == "ATOM" and tok.value.startswith(".") and pos > 0 and \
-                not text[pos - 1].isspace():
-            notes = (*notes, _DOT_NOTE)
-        if text.startswith("/*", pos):
-            return error("unterminated comment '/*'", span, (), ("a comment ends with '*/'",)), pos
-        return error(f"unexpected {_describe(tok)}", span, expected, notes), pos
-    assert isinstance(exc, UnexpectedEOF)
-    pos = len(text)
-    return error("unexpected end of input", _point(file, text, pos)), pos
-
-
-def _last_line(stack: list) -> int | None:
+def _last_line(values: list) -> int | None:
     """The line where the text parsed so far ends."""
-    for value in reversed(stack):
-        if type(value) is Token:
-            return value.end_line
+    for value in reversed(values):
+        if type(value) is tuple and len(value) == 5 and isinstance(value[0], str):
+            return value[3]
         span = getattr(value, "span", None)
-        if span is not None:
+        if isinstance(span, Span):
             return span.end_line
     return None
 
 
-def _stack(exc: UnexpectedInput) -> list:
-    parser = getattr(exc, "interactive_parser", None)
-    state = parser.parser_state if parser is not None else getattr(exc, "state", None)
-    return list(getattr(state, "value_stack", ()))
+def _diagnose(exc: Exception, parser: _Parser, file: str, text: str, start: str
+              ) -> tuple[Diagnostic, int]:
+    """The diagnostic for one failure of the driver, and the offset where it happened."""
+    words_of = parser.tables.terminal_words
+    if isinstance(exc, _ScanError):
+        pos = exc.pos
+        if text[pos] == '"':
+            message = "unterminated string (a string ends on the same line)"
+        else:
+            message = f"unexpected character {text[pos]!r}"
+        expected = _expected_words(parser.acceptable(exc.states, start), words_of, exc.values)
+        return error(message, _point(file, text, pos, 1), expected), pos
+    if isinstance(exc, BuildError):
+        where = exc.where
+        span = where.span if hasattr(where, "span") else parser.builder.span(where, where)
+        return error(exc.message, span), span.start
+    assert isinstance(exc, _ParseError)
+    tok = exc.token
+    pos = tok[2]
+    expected = _expected_words(parser.acceptable(exc.states, start), words_of, exc.values)
+    if tok[0] == "$END":
+        return error("unexpected end of input", _point(file, text, pos), expected), pos
+    span = parser.builder.span(tok, tok)
+    if text.startswith("/*", pos):
+        return error("unterminated comment '/*'", span, (), ("a comment ends with '*/'",)), pos
+    notes: list[str] = []
+    previous = _last_line(exc.values)
+    if any(word.startswith("'.'") for word in expected) and previous and previous < tok[3]:
+        notes.append(f"is a '.' missing at the end of line {previous}?")
+    if tok[0] == "ATOM" and tok[1][:1] == "." and pos > 0 and not text[pos - 1].isspace():
+        notes.append(_DOT_NOTE)
+    return error(f"unexpected {_describe(tok)}", span, expected, tuple(notes)), pos
 
 
 # a `.` that ends a component (not the dots of `=..`), where parsing resumes after an error
@@ -621,18 +310,22 @@ def _blank(text: str, start: int, end: int) -> str:
 
 
 def _run(text: str, file: str, start: str) -> object:
-    """Parse with lark; on errors, collect them (resynchronising at component ends) and raise."""
-    lark = _parser()
+    """Parse; on errors, collect them (resynchronising at component ends) and raise."""
+    parser = _parser()
     diagnostics: list[Diagnostic] = []
     work = text
     with _lock:
-        _builder.file = file
+        builder = parser.builder
+        builder.file = file
         while True:
-            _builder.text = work
+            builder.text = work
+            # the parse only allocates (no cycles): collections would re-scan the growing AST
+            collecting = gc.isenabled()
+            gc.disable()
             try:
-                result = lark.parse(work, start=start)
-            except UnexpectedInput as exc:
-                diagnostic, pos = _diagnose(exc, file, work, lark)
+                result = parser.run(work, start)
+            except (_ScanError, _ParseError, BuildError) as exc:
+                diagnostic, pos = _diagnose(exc, parser, file, work, start)
                 diagnostics.append(diagnostic)
                 if start != "start" or len(diagnostics) >= _MAX_ERRORS:
                     break
@@ -647,6 +340,9 @@ def _run(text: str, file: str, start: str) -> object:
             except RecursionError:
                 diagnostics.append(error("program nested too deeply", _point(file, text, 0)))
                 break
+            finally:
+                if collecting:
+                    gc.enable()
             if not diagnostics:
                 return result
             break

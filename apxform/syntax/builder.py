@@ -1,0 +1,482 @@
+"""Build AST nodes during the LALR parse: one method per grammar rule (or alias).
+
+Each method receives the values of the rule's symbols: tokens as
+``(terminal, text, offset, line, column)`` tuples, and the values built for
+nonterminals. Expressions arrive flat (``_Seq``) and get Jason's precedence
+here (:meth:`Builder.expr`).
+"""
+
+from __future__ import annotations
+
+import re
+
+from apxform.syntax.ast import (
+    Belief,
+    BinOp,
+    Body,
+    BodyLiteral,
+    Directive,
+    DirectiveBlock,
+    For,
+    Fork,
+    If,
+    InitialGoal,
+    ListTerm,
+    Literal,
+    Number,
+    Plan,
+    Rule,
+    Span,
+    String,
+    Trigger,
+    UnOp,
+    Var,
+    While,
+)
+
+__all__ = ["BuildError", "Builder"]
+
+_TRIGGER_TYPES = {"!": "achieve", "?": "test"}
+_ESCAPE = re.compile(r"\\(.)")
+
+# binding strength, loosest first (as in the printer)
+_OR, _AND, _NOT, _REL, _ADD, _MUL, _POW = range(1, 8)
+_LEVELS = {
+    "|": _OR, "&": _AND,
+    "<": _REL, "<=": _REL, ">": _REL, ">=": _REL, "==": _REL, "\\==": _REL, "=": _REL, "=..": _REL,
+    "+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW,
+}
+_RIGHT = (_OR, _AND, _POW)
+
+
+class BuildError(Exception):
+    """A construct the grammar accepts but Jason does not (``X < Y < Z``); located at ``where``."""
+
+    def __init__(self, where: object, message: str) -> None:
+        super().__init__(message)
+        self.where = where
+        self.message = message
+
+
+def _unescape(text: str) -> str:
+    """Jason turns only ``\\"`` and ``\\n`` into characters; other pairs stay as written."""
+    if "\\" not in text:
+        return text
+
+    def one(match: re.Match[str]) -> str:
+        ch = match.group(1)
+        if ch == '"':
+            return '"'
+        if ch == "n":
+            return "\n"
+        return match.group(0)
+
+    return _ESCAPE.sub(one, text)
+
+
+class _Tag(tuple):
+    """A tagged part of a plan (``("context", term)``), its last value carrying a span."""
+
+    __slots__ = ()
+
+
+class _Args:
+    """The argument list of a literal, as returned by the ``args`` rule."""
+
+    __slots__ = ("items", "span")
+
+    def __init__(self, items: tuple, span: Span) -> None:
+        self.items = items
+        self.span = span
+
+
+class _Seq(list):
+    """Operands and binary-operator tokens of one expression, in source order."""
+
+    __slots__ = ()
+
+
+class _Not:
+    """``not`` before an operand: resolved with the precedence of the whole expression."""
+
+    __slots__ = ("operand", "token")
+
+    def __init__(self, token: tuple, operand: object) -> None:
+        self.token = token
+        self.operand = operand
+
+
+class _Forks(list):
+    """Fork branches and their operator tokens, in source order."""
+
+    __slots__ = ()
+
+
+def _atom_text(tok: tuple) -> tuple[str, bool]:
+    text = tok[1]
+    if text[:1] == "'":
+        return text[1:-1], True
+    return text, False
+
+
+def _as_branch(x: object) -> Body:
+    if type(x) is Body:
+        return x
+    return Body((x,), span=x.span)  # type: ignore[attr-defined]
+
+
+class Builder:
+    """The rule methods; ``file`` and ``text`` are set for each parse."""
+
+    def __init__(self) -> None:
+        self.file = "<string>"
+        self.text = ""
+
+    # ------------------------------------------------------------ spans
+
+    def span(self, first: object, last: object) -> Span:
+        """From the start of ``first`` to the end of ``last`` (tokens or nodes)."""
+        if type(first) is tuple:
+            start, line, column = first[2], first[3], first[4]
+        else:
+            s = first.span  # type: ignore[attr-defined]
+            start, line, column = s.start, s.line, s.column
+        if type(last) is tuple:
+            n = len(last[1])
+            end, end_line, end_column = last[2] + n, last[3], last[4] + n
+        else:
+            s = last.span  # type: ignore[attr-defined]
+            end, end_line, end_column = s.end, s.end_line, s.end_column
+        return Span(self.file, start, end, line, column, end_line, end_column)
+
+    # ------------------------------------------------------------ program
+
+    def start(self, c: list) -> list:
+        return c[0] if c else []
+
+    def items(self, c: list) -> list:
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[1])
+        return c[0]
+
+    plans = items
+
+    def belief(self, c: list) -> Belief:
+        return Belief(c[0], span=self.span(c[0], c[-1]))
+
+    def rule(self, c: list) -> Rule:
+        return Rule(c[0], c[2], span=self.span(c[0], c[-1]))
+
+    def initial_goal(self, c: list) -> InitialGoal:
+        return InitialGoal(c[1], c[0][1], span=self.span(c[0], c[2]))
+
+    def directive(self, c: list) -> Directive:
+        args = c[2].items if type(c[2]) is _Args else ()
+        return Directive(_atom_text(c[1])[0], args, span=self.span(c[0], c[-1]))
+
+    def directive_block(self, c: list) -> DirectiveBlock:
+        name = _atom_text(c[2])[0]
+        args: tuple = ()
+        i = 4
+        if type(c[3]) is _Args:
+            args = c[3].items
+            i = 5
+        items = tuple(c[i]) if type(c[i]) is list else ()
+        return DirectiveBlock(name, args, items, span=self.span(c[0], c[-1]))
+
+    def term_only(self, c: list) -> object:
+        return c[0]
+
+    def body_only(self, c: list) -> Body:
+        return c[0]
+
+    # ------------------------------------------------------------ plans
+
+    def plan(self, c: list) -> Plan:
+        label = context = goal = trigger = None
+        body = Body()
+        subplans = None
+        for x in c:
+            kind = type(x)
+            if kind is _Tag:
+                tag = x[0]
+                if tag == "context":
+                    context = x[1]
+                elif tag == "goal":
+                    goal = x[1]
+                elif tag == "body":
+                    body = x[1]
+                else:
+                    subplans = x[1]
+            elif kind is Trigger:
+                trigger = x
+            elif kind is Literal or kind is Var:
+                label = x
+        last = c[-1]
+        end = last[-1] if type(last) is _Tag else last
+        return Plan(trigger, context, body, label, goal, subplans,  # type: ignore[arg-type]
+                    span=self.span(c[0], end))
+
+    def label(self, c: list) -> Literal | Var:
+        second = c[1]
+        if type(second) is Var:
+            return second
+        if type(second) is ListTerm:
+            return Literal("", (), second.items, annots_tail=second.tail,
+                           span=self.span(c[0], c[-1]))
+        functor, quoted = _atom_text(second)
+        args: tuple = ()
+        annots: tuple = ()
+        tail = None
+        for x in c[2:]:
+            if type(x) is _Args:
+                args = x.items
+            else:
+                annots, tail = x.items, x.tail
+        return Literal(functor, args, annots, annots_tail=tail, quoted=quoted,
+                       span=self.span(c[0], c[-1]))
+
+    def trigger(self, c: list) -> Trigger:
+        if len(c) == 3:
+            return Trigger(c[0][1], _TRIGGER_TYPES[c[1][1]], c[2], span=self.span(c[0], c[2]))
+        return Trigger(c[0][1], "belief", c[1], span=self.span(c[0], c[1]))
+
+    def context(self, c: list) -> _Tag:
+        return _Tag(("context", c[1]))
+
+    def goal_condition(self, c: list) -> _Tag:
+        return _Tag(("goal", c[1]))
+
+    def plan_body(self, c: list) -> _Tag:
+        body = c[1]
+        if body.span is None:
+            body = Body((), span=self.span(c[0], c[0]))
+        return _Tag(("body", body))
+
+    def subplans(self, c: list) -> _Tag:
+        plans = tuple(c[1]) if len(c) == 3 else ()
+        return _Tag(("subplans", plans, c[-1]))
+
+    # ------------------------------------------------------------ bodies
+
+    def body(self, c: list) -> Body:
+        if not c:
+            return Body()
+        formulas = c[0]
+        return Body(tuple(formulas), span=self.span(formulas[0], formulas[-1]))
+
+    def f_simple(self, c: list) -> list:
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[1])
+        return c[0]
+
+    f_control = f_simple
+
+    def f_semi(self, c: list) -> list:
+        return c[0]
+
+    def group(self, c: list) -> Body:
+        return Body(c[1].formulas, span=self.span(c[0], c[2]))
+
+    block = group
+
+    def forks(self, c: list) -> _Forks:
+        if type(c[0]) is _Forks:
+            c[0].append(c[1])
+            c[0].append(c[2])
+            return c[0]
+        return _Forks(c)
+
+    def fork(self, c: list) -> Fork:
+        parts = c[0]
+        branches = [_as_branch(parts[0])]
+        op = parts[1][1]
+        for i in range(1, len(parts), 2):
+            this_op = parts[i][1]
+            if this_op != op:
+                node = Fork(op, tuple(branches), span=self.span(parts[0], parts[i - 1]))
+                branches = [Body((node,), span=node.span)]
+                op = this_op
+            branches.append(_as_branch(parts[i + 1]))
+        return Fork(op, tuple(branches), span=self.span(parts[0], parts[-1]))
+
+    def op_formula(self, c: list) -> BodyLiteral:
+        return BodyLiteral(c[0][1], c[1], span=self.span(c[0], c[1]))
+
+    def expr_formula(self, c: list) -> BodyLiteral:
+        term = self.expr(c)
+        return BodyLiteral("", term, span=term.span)  # type: ignore[attr-defined]
+
+    def if_(self, c: list) -> If:
+        branches = [(c[2], c[4])]
+        else_body = None
+        for x in c[5:]:
+            if type(x) is list:
+                branches.extend(x)
+            elif type(x) is Body:
+                else_body = x
+        last = else_body if else_body is not None else branches[-1][1]
+        return If(tuple(branches), else_body, span=self.span(c[0], last))
+
+    def elifs(self, c: list) -> list:
+        if type(c[0]) is list:
+            c[0].append((c[3], c[5]))
+            return c[0]
+        return [(c[2], c[4])]
+
+    def while_(self, c: list) -> While:
+        return While(c[2], c[4], span=self.span(c[0], c[4]))
+
+    def for_(self, c: list) -> For:
+        return For(c[2], c[4], span=self.span(c[0], c[4]))
+
+    # ------------------------------------------------------------ code terms
+
+    def code_empty(self, c: list) -> Body:
+        return Body((), span=self.span(c[0], c[1]))
+
+    def code_plan(self, c: list) -> Plan:
+        return self.plan(c)
+
+    def code_trigger(self, c: list) -> Trigger:
+        t = c[1]
+        return Trigger(t.op, t.type, t.literal, span=self.span(c[0], c[2]))
+
+    def code_rule(self, c: list) -> Rule:
+        return Rule(c[1], c[3], span=self.span(c[0], c[4]))
+
+    def code_body(self, c: list) -> Body:
+        formulas = [c[1]]
+        rest = c[-2]
+        if len(c) > 3 and type(rest) is Body:
+            formulas.extend(rest.formulas)
+        return Body(tuple(formulas), span=self.span(c[0], c[-1]))
+
+    def belief_trigger(self, c: list) -> BodyLiteral:
+        return BodyLiteral(c[0][1], c[1], span=self.span(c[0], c[1]))
+
+    # ------------------------------------------------------------ expressions
+
+    def seq(self, c: list) -> _Seq:
+        left = c[0]
+        if type(left) is _Seq:
+            left.append(c[1])
+            left.append(c[2])
+            return left
+        return _Seq(c)
+
+    def not_(self, c: list) -> _Not:
+        return _Not(c[0], c[1])
+
+    def expr(self, c: list) -> object:
+        x = c[0]
+        kind = type(x)
+        if kind is _Seq:
+            node, _ = self._climb(x, 0, _OR)
+            return node
+        if kind is _Not:
+            node, _ = self._climb([x], 0, _OR)
+            return node
+        return x
+
+    def _climb(self, items: list, i: int, min_level: int) -> tuple[object, int]:
+        """Precedence climbing over ``items[i:]``, taking operators that bind at ``min_level``+."""
+        unit = items[i]
+        if type(unit) is _Not:
+            if min_level > _NOT:
+                raise BuildError(unit.token, "'not' needs parentheses here: (not ...)")
+            items[i] = unit.operand
+            operand, i = self._climb(items, i, _NOT)
+            left = UnOp("not", operand, span=self.span(unit.token, operand))
+        else:
+            left = unit
+            i += 1
+        n = len(items)
+        while i < n:
+            op = items[i]
+            level = _LEVELS[op[1]]
+            if level < min_level:
+                break
+            right, i = self._climb(items, i + 1, level if level in _RIGHT else level + 1)
+            left = BinOp(op[1], left, right, span=self.span(left, right))
+            if level == _REL and i < n and _LEVELS[items[i][1]] == _REL:
+                raise BuildError(items[i], "relational operators do not chain: "
+                                 "add parentheses, or use '&'")
+        return left, i
+
+    def unop(self, c: list) -> UnOp | Number:
+        op = c[0][1]
+        operand = c[1]
+        if op == "-" and type(operand) is Number and operand.value >= 0:
+            # `-2` is a negative number, `-(2)` a negation: look at what lies between
+            gap = self.text[c[0][2] + 1 : operand.span.start]  # type: ignore[union-attr]
+            if "(" not in gap:
+                return Number(-operand.value, span=self.span(c[0], operand))
+        return UnOp(op, operand, span=self.span(c[0], operand))
+
+    def paren(self, c: list) -> object:
+        return c[1]
+
+    def number(self, c: list) -> Number:
+        tok = c[0]
+        text = tok[1]
+        value: int | float = int(text) if text.isdigit() else float(text)
+        return Number(value, span=self.span(tok, tok))
+
+    def string(self, c: list) -> String:
+        tok = c[0]
+        return String(_unescape(tok[1][1:-1]), span=self.span(tok, tok))
+
+    def literal(self, c: list) -> Literal:
+        namespace = None
+        negated = False
+        i = 0
+        first = c[0]
+        n = len(c)
+        if first[0] != "ATOM" or (n > 1 and type(c[1]) is tuple and c[1][1] == "::"):
+            if first[1] == "::":
+                namespace = ""
+                i = 1
+            elif first[1] != "~":
+                namespace = _atom_text(first)[0] if first[0] == "ATOM" else first[1]
+                i = 2
+            if c[i][1] == "~":
+                negated = True
+                i += 1
+        functor, quoted = _atom_text(c[i])
+        args: tuple = ()
+        annots: tuple = ()
+        tail = None
+        for x in c[i + 1 :]:
+            if type(x) is _Args:
+                args = x.items
+            else:
+                annots, tail = x.items, x.tail
+        return Literal(functor, args, annots, negated, namespace, tail, quoted,
+                       span=self.span(first, c[-1]))
+
+    def args(self, c: list) -> _Args:
+        return _Args(tuple(c[1]), self.span(c[0], c[2]))
+
+    def exprs(self, c: list) -> list:
+        if len(c) == 1:
+            return [c[0]]
+        c[0].append(c[2])
+        return c[0]
+
+    list_items = exprs
+
+    def var(self, c: list) -> Var:
+        tok = c[0]
+        if len(c) == 1:
+            return Var(tok[1], span=self.span(tok, tok))
+        annots = c[1]
+        return Var(tok[1], annots.items, annots.tail, span=self.span(tok, annots))
+
+    def list(self, c: list) -> ListTerm:
+        if len(c) == 2:
+            return ListTerm((), None, span=self.span(c[0], c[1]))
+        tail = c[3] if len(c) == 5 else None
+        return ListTerm(tuple(c[1]), tail, span=self.span(c[0], c[-1]))

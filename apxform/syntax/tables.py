@@ -1,0 +1,146 @@
+"""The LALR tables of ``grammars/agentspeak.lark``, built by lark and cached on disk.
+
+lark computes the LALR(1) tables once per grammar version; they are stored
+as plain Python data in the user's cache directory (keyed by a hash of the
+grammar and the lark version) so that starting ``apxform`` needs neither the
+grammar analysis nor, usually, importing lark at all.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["Tables", "grammar_text", "load_tables"]
+
+_FORMAT = 2
+
+
+@dataclass(frozen=True, slots=True)
+class Tables:
+    """What the parser driver needs from the grammar.
+
+    ``actions[state][terminal]`` is a shift (the next state, ``>= 0``) or a
+    reduce (``-1 - rule``). ``rules[i]`` is ``(builder name or "", size,
+    nonterminal)``: an empty name passes the single child through.
+    ``gotos[state][nonterminal]`` is the state after a reduction.
+    """
+
+    actions: dict[int, dict[str, int]]
+    gotos: dict[int, dict[str, int]]
+    rules: list[tuple[str, int, str]]
+    starts: dict[str, int]
+    ends: dict[str, int]
+    punctuation: dict[str, str]  # source text -> terminal name ("+" -> "PLUS")
+    keywords: dict[str, str]  # keyword -> terminal name ("not" -> "NOT")
+    terminal_words: dict[str, str]  # terminal name -> how it is written ("PLUS" -> "+")
+    patterns: dict[str, str]  # regular-expression terminals (NUMBER, ATOM...) -> their regex
+
+
+def grammar_text() -> str:
+    """The grammar: from the installed package, else from the source tree (editable install)."""
+    try:
+        from importlib.resources import files
+
+        return (files("apxform") / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
+    except (FileNotFoundError, ModuleNotFoundError, NotADirectoryError):
+        root = Path(__file__).resolve().parents[2]
+        return (root / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
+
+
+def _cache_file(key: str) -> Path | None:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "apxform" / f"agentspeak-tables-{key}.pickle"
+
+
+def _key(grammar: str) -> str:
+    try:
+        from importlib.metadata import version
+
+        lark_version = version("lark")
+    except Exception:  # noqa: BLE001 - any failure only means a different cache key
+        lark_version = "?"
+    text = f"{_FORMAT}\n{lark_version}\n{sys.version_info[:2]}\n{grammar}"
+    return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def _build(grammar: str) -> Tables:
+    from lark import Lark
+    from lark.parsers.lalr_analysis import Shift
+
+    lark = Lark(grammar, parser="lalr", lexer="basic",
+                start=["start", "term_only", "body_only", "plan_only"])
+    table = lark.parser.parser.parser.parse_table
+    rule_index: dict[object, int] = {}
+    rules: list[tuple[str, int, str]] = []
+    for rule in lark.rules:
+        rule_index[rule] = len(rules)
+        size = len(rule.expansion)
+        passthrough = rule.options.expand1 and size == 1 and rule.alias is None
+        name = "" if passthrough else str(rule.alias or rule.origin.name)
+        # plain str, not lark's Token: dictionary lookups stay in C
+        rules.append((name, size, str(rule.origin.name)))
+    actions: dict[int, dict[str, int]] = {}
+    gotos: dict[int, dict[str, int]] = {}
+    for state, row in table.states.items():
+        acts: dict[str, int] = {}
+        goes: dict[str, int] = {}
+        for key, (action, arg) in row.items():
+            symbol = str(key)
+            if action is Shift:
+                if symbol.isupper():
+                    acts[symbol] = arg
+                else:
+                    goes[symbol] = arg
+            else:
+                acts[symbol] = -1 - rule_index[arg]
+        actions[state] = acts
+        gotos[state] = goes
+    punctuation: dict[str, str] = {}
+    keywords: dict[str, str] = {}
+    words: dict[str, str] = {}
+    patterns: dict[str, str] = {}
+    for terminal in lark.terminals:
+        if terminal.pattern.type != "str":
+            patterns[str(terminal.name)] = str(terminal.pattern.to_regexp())
+            continue
+        value, name = str(terminal.pattern.value), str(terminal.name)
+        words[name] = value
+        if value.isalpha():
+            keywords[value] = name
+        else:
+            punctuation[value] = name
+    starts = {str(k): int(v) for k, v in table.start_states.items()}
+    ends = {str(k): int(v) for k, v in table.end_states.items()}
+    return Tables(actions, gotos, rules, starts, ends,
+                  punctuation, keywords, words, patterns)
+
+
+def load_tables() -> Tables:
+    """The tables for the current grammar: from the cache, else built with lark (and cached)."""
+    grammar = grammar_text()
+    path = _cache_file(_key(grammar))
+    if path is not None and path.is_file():
+        try:
+            with path.open("rb") as handle:
+                tables = pickle.load(handle)
+            if isinstance(tables, Tables):
+                return tables
+        except Exception:  # noqa: BLE001 - a broken cache is rebuilt below
+            tables = None
+    tables = _build(grammar)
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+            with os.fdopen(fd, "wb") as handle:
+                pickle.dump(tables, handle, protocol=pickle.HIGHEST_PROTOCOL)
+            os.replace(tmp, path)
+        except OSError:
+            pass  # read-only home: build the tables every time
+    return tables
