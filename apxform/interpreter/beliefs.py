@@ -136,6 +136,14 @@ class BeliefBase:
                 return e.with_annots(annots)
         return None
 
+    def replace(self, old: Struct, new: Struct) -> None:
+        """Put ``new`` where the stored fact ``old`` is."""
+        entries = self._index.get(old.key, [])
+        for i, e in enumerate(entries):
+            if e is old:
+                entries[i] = new
+                return
+
     def remove_fact(self, fact: Struct) -> bool:
         """Remove a stored fact entirely (the object itself)."""
         entries = self._index.get(fact.key)

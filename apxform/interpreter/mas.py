@@ -206,29 +206,39 @@ class Mas:
     # ------------------------------------------------------------ percepts
 
     def apply_percepts(self, ag: Agent, percepts: Sequence[Any]) -> None:
-        """Belief update from percepts (``source(percept)``), with ``+b``/``-b`` events."""
+        """Belief update from percepts (``source(percept)``), with ``+b``/``-b`` events.
+
+        ``update`` replaces the percept beliefs of the same functor and arity: the
+        ones with other arguments go (``-b``); one with the same arguments is
+        refreshed in place, its annotations (e.g. an ``lu(..)`` stamp) replaced by
+        the percept's, without an event, as re-perceiving a known fact gives none.
+        """
         for p in percepts:
             lit = percept_to_runtime(p.literal)
             lit = lit.with_annots(add_annot(lit.annots, SOURCE_PERCEPT))
             if p.mode == "remove":
                 self._remove_percept(ag, lit)
                 continue
-            if p.mode == "update":
-                for e in list(ag.bb.candidates(lit.key)):
-                    if type(e) is Struct and any(is_source(a) and a.args[0] == SOURCE_PERCEPT.args[0]
-                                                 for a in e.annots):
-                        if not _same_args(e, lit):
-                            removed = ag.bb.remove_annots(e.with_annots((SOURCE_PERCEPT,)))
-                            if removed is not None:
-                                ag.update_events(Event("-", "belief", removed))
+            if p.mode == "update" and self._update_percept(ag, lit):
+                continue
             if ag.bb.add(lit) is not None:
                 ag.update_events(Event("+", "belief", lit))
-            elif p.mode == "update":
-                # refresh annotations such as lu(...) stamps of an already known percept
-                old = ag.bb.find(lit)
-                if old is not None and old.annots != lit.annots:
-                    ag.bb.remove_fact(old)
-                    ag.bb.add(lit)
+
+    def _update_percept(self, ag: Agent, lit: Struct) -> bool:
+        """Replace the percepts of ``lit``'s predicate; True when ``lit`` refreshed a known one."""
+        refreshed = False
+        for e in list(ag.bb.candidates(lit.key)):
+            if type(e) is not Struct or not _from_percept(e):
+                continue
+            if _same_args(e, lit):
+                kept = tuple(a for a in e.annots if is_source(a) and not _from_percept_annot(a))
+                ag.bb.replace(e, lit.with_annots(add_all(lit.annots, kept)))
+                refreshed = True
+                continue
+            removed = ag.bb.remove_annots(e.with_annots((SOURCE_PERCEPT,)))
+            if removed is not None:
+                ag.update_events(Event("-", "belief", removed))
+        return refreshed
 
     def _remove_percept(self, ag: Agent, lit: Struct) -> None:
         for e in list(ag.bb.candidates(lit.key)):
@@ -246,13 +256,23 @@ class Mas:
             if self.env is not None:
                 self.env.start(self.agent_names(), self.clock)
 
-    def run(self, max_cycles: int | None = None) -> str:
-        """Run until ``.stopMAS``, quiescence or ``max_cycles`` rounds; returns why it stopped."""
+    def run(self, max_cycles: int | None = None, until: float | None = None) -> str:
+        """Run until ``.stopMAS`` (``"stopMAS"``), nothing can happen any more (``"quiescent"``)
+        or the clock reaches ``until`` ms (``"time"``; call ``run`` again to go on).
+
+        ``max_cycles`` bounds the rounds (one reasoning cycle of every agent) of
+        the whole run; exceeding it raises :class:`RunawayError`. The environment
+        is stopped when the run ends, not when it pauses at ``until``.
+        """
         self.start()
+        finished = True
         try:
             while True:
                 if max_cycles is not None and self.cycles >= max_cycles:
                     raise RunawayError(f"stopped after {max_cycles} reasoning cycles (--max-cycles)")
+                if until is not None and self.clock.now() >= until:
+                    finished = False
+                    return "time"
                 self.cycles += 1
                 busy = False
                 for ag in self.agents:
@@ -267,13 +287,16 @@ class Mas:
                     if self._waiting_for_world():
                         self.clock.sleep_until(self.clock.now() + 10.0)
                         continue
+                    if until is not None:
+                        self.clock.sleep_until(until)
+                        continue
                     return "quiescent"
-                self.clock.sleep_until(wake)
+                self.clock.sleep_until(wake if until is None else min(wake, until))
         except StopMAS:
             self.stopped = True
             return "stopMAS"
         finally:
-            if self.env is not None:
+            if finished and self.env is not None:
                 self.env.stop()
 
     def _next_wakeup(self) -> float | None:
@@ -307,6 +330,21 @@ def init_agent(ag: Agent, *parts: Loaded) -> None:
 
 def _add_source(lit: Struct, sender: str) -> Struct:
     return lit.with_annots(add_annot(tuple(a for a in lit.annots if not is_source(a)), source(sender)))
+
+
+def _from_percept_annot(a: Term) -> bool:
+    return is_source(a) and type(a.args[0]) is Struct and a.args[0].functor == "percept"
+
+
+def _from_percept(e: Struct) -> bool:
+    return any(_from_percept_annot(a) for a in e.annots)
+
+
+def add_all(annots: tuple[Term, ...], more: tuple[Term, ...]) -> tuple[Term, ...]:
+    """``annots`` with ``more`` inserted (sorted set)."""
+    for a in more:
+        annots = add_annot(annots, a)
+    return annots
 
 
 def _same_args(a: Struct, b: Struct) -> bool:

@@ -238,3 +238,29 @@ def test_wait_with_timeout_fails_and_with_elapsed_does_not() -> None:
         +!later <- .wait(1000); +b.
     """)
     assert lines == ["wait_timeout", "elapsed(300)", "b_seen"]
+
+
+def test_update_percepts_replace_other_arguments_and_refresh_stamps() -> None:
+    env = LoggingEnvironment()
+    env.add_percept("ag", Percept(Literal("pos", (Number(1),), (Literal("lu", (Number(1),)),))), at=EPOCH_MS + 10)
+    env.add_percept("ag", Percept(Literal("pos", (Number(1),), (Literal("lu", (Number(2),)),))), at=EPOCH_MS + 20)
+    env.add_percept("ag", Percept(Literal("pos", (Number(2),))), at=EPOCH_MS + 30)
+    lines, mas = run("""
+        !m.
+        +!m <- .wait(15); ?pos(1)[lu(A)]; .print(A);
+               .wait(10); .findall(S, pos(1)[lu(S)], L); .print(L);
+               .wait(10); .findall(X, pos(X), P); .print(P).
+        +pos(X) <- .print(added(X)).
+        -pos(X) <- .print(removed(X)).
+    """, env=env)
+    assert lines == ["added(1)", "1", "[2]", "removed(1)", "added(2)", "[2]"]
+
+
+def test_run_until_pauses_and_resumes() -> None:
+    lines: list[str] = []
+    mas = Mas(output=lambda a, t: lines.append(t))
+    mas.add_agent("ag", parse_program("!m. +!m <- .wait(100); .print(a); .wait(100); .print(b)."))
+    assert mas.run(until=EPOCH_MS + 150) == "time"
+    assert lines == ["a"]
+    assert mas.run() == "quiescent"
+    assert lines == ["a", "b"]
