@@ -271,12 +271,16 @@ class OptionSelection:
             relevant = True
             if plan.context is None:
                 return Option(plan, b)
-            fn = plan.context_fn
-            if fn is not None:
-                if fn(b):
+            try:
+                fn = plan.context_fn
+                if fn is not None:
+                    if fn(b):
+                        return Option(plan, b)
+                elif first_solution(agent, plan.context, b, [], event.intention):
                     return Option(plan, b)
-            elif first_solution(agent, plan.context, b, [], event.intention):
-                return Option(plan, b)
+            except (IAError, EvalError):
+                # Jason: an error while evaluating a context makes the plan not applicable
+                continue
         return NoOption("no_applicable" if relevant else "no_relevant")
 
 
@@ -648,6 +652,10 @@ class Agent:
         except IAError as e:
             self.fail(intn, "internal_action", str(e), e.annots, body=getattr(node.step, "term", None),
                       span=getattr(node.step, "span", None))
+        except (EvalError, TypeError, ValueError, ArithmeticError, IndexError, KeyError) as e:
+            # a formula that cannot be executed fails its goal (Jason logs and fails)
+            self.fail(intn, "internal_action", f"{type(e).__name__}: {e}",
+                      body=getattr(node.step, "term", None), span=getattr(node.step, "span", None))
         except RecursionError as e:
             raise RunawayError("a term is nested too deeply to process") from e
         if intn.wait is None and intn.alive and not intn.parked:

@@ -264,3 +264,15 @@ def test_run_until_pauses_and_resumes() -> None:
     assert lines == ["a"]
     assert mas.run() == "quiescent"
     assert lines == ["a", "b"]
+
+
+def test_errors_in_contexts_and_bodies_fail_instead_of_crashing() -> None:
+    lines, _ = run("""
+        !m.
+        +!m <- !g; !h.
+        +!g : .nth(5, [a], _) <- .print(never).
+        +!g <- .print(second_plan).
+        +!h <- .length(5, N); .print(never).
+        -!h[error(E)] <- .print(E).
+    """)
+    assert lines == ["second_plan", "internal_action"]
