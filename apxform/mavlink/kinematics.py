@@ -262,10 +262,10 @@ class Copter:
             new = CopterMode(mode)
         except ValueError:
             return self._refuse(Result.FAILED, None)
-        if new in NEEDS_POSITION and not self.has_position:
-            return self._refuse(
-                Result.FAILED, f"Mode change to {new.name} failed: requires position"
-            )
+        # Copter::set_mode skips its checks while disarmed; arming checks catch it then.
+        if new in NEEDS_POSITION and self.armed and not self.has_position:
+            text = f"Mode change to {new.name} failed: requires position"
+            return self._refuse(Result.FAILED, text, severity=4)  # MAV_SEVERITY_WARNING
         self.mode = new
         self._enter_mode()
         return ACCEPTED
@@ -413,9 +413,10 @@ class Copter:
 
     # ------------------------------------------------------------ helpers
 
-    def _refuse(self, result: Result, text: str | None) -> CommandResult:
+    def _refuse(self, result: Result, text: str | None, severity: int = 2) -> CommandResult:
+        # Arming checks report at MAV_SEVERITY_CRITICAL (2), mode changes at WARNING (4).
         if text is not None:
-            self.status_texts.append((2, text))  # MAV_SEVERITY_CRITICAL, as ArduPilot's checks
+            self.status_texts.append((severity, text))
         return CommandResult(result, text)
 
     def _new_leg(self, target: tuple[float, float, float]) -> None:

@@ -226,8 +226,9 @@ def test_no_global_position_before_the_gps_fix(bridge: Make) -> None:
         driver.run_until(lambda: driver.belief("uav", "altitude") is not None, 2)
         assert driver.belief("uav", "global_pos") is None
         assert driver.belief("uav", "home_pos") is None
-        refused = driver.finish(driver.act("uav", "set_mode", string("GUIDED")))
-        assert refused.reason_text == "Mode change to GUIDED failed: requires position"
+        must_succeed(driver, "uav", "set_mode", string("GUIDED"))
+        refused = driver.finish(driver.act("uav", "arm_motors", atom("true")))
+        assert (refused.reason_kind, refused.reason_text) == ("failed", "PreArm: Need 3D Fix")
         driver.run_until(lambda: driver.belief("uav", "home_pos") is not None, 6)
         assert driver.belief("uav", "global_pos") is not None
     finally:

@@ -100,13 +100,15 @@ def test_arming_in_a_mode_that_refuses_it_fails_with_arducopters_text() -> None:
     assert not copter.armed
 
 
-def test_no_gps_fix_refuses_guided_and_arming() -> None:
+def test_no_gps_fix_refuses_arming_in_guided_and_guided_once_armed() -> None:
     copter = Copter(HOME, gps_fix_delay_s=2.0)
-    assert (
-        copter.set_mode(CopterMode.GUIDED).text == "Mode change to GUIDED failed: requires position"
-    )
+    assert copter.set_mode(CopterMode.GUIDED).ok  # disarmed: Copter::set_mode skips the checks
+    assert copter.arm().text == "PreArm: Need 3D Fix"
+    copter.set_mode(CopterMode.STABILIZE)
     assert copter.arm().ok  # STABILIZE arms without a fix, as in ArduCopter
-    copter.disarm()
+    refused = copter.set_mode(CopterMode.GUIDED)
+    assert refused.text == "Mode change to GUIDED failed: requires position"
+    assert copter.status_texts[-1] == (4, refused.text)
     copter.step(2.0)
     assert copter.set_mode(CopterMode.GUIDED).ok
 
