@@ -287,7 +287,7 @@ class Copter:
     def disarm(self, force: bool = False) -> CommandResult:
         """MAV_CMD_COMPONENT_ARM_DISARM param1 = 0; refused in flight unless forced."""
         if self.flying and not force:
-            return self._refuse(Result.FAILED, "Disarm: vehicle is flying")
+            return self._refuse(Result.FAILED, None)  # ArduCopter refuses without a text
         self.armed = False
         self._target = None
         if self.flying:
