@@ -529,7 +529,12 @@ class MavlinkEnvironment:
     def start(self, agents: Sequence[str], clock: Clock) -> None:
         """Open one link per agent, in order, and say hello to each vehicle."""
         if len(agents) != len(self._connections):
-            raise BridgeError(f"{len(agents)} agents but {len(self._connections)} vehicles")
+            self.stop()
+            raise BridgeError(
+                f"{_count(len(self._connections), 'vehicle URL')} for"
+                f" {_count(len(agents), 'agent')}: give one per agent, in agent order,"
+                " or a single 'sim'"
+            )
         self._clock = clock
         for agent, (url, vehicle) in zip(agents, self._connections):
             if vehicle is not None:
@@ -619,6 +624,10 @@ class MavlinkEnvironment:
         return any(vehicle is None for _, vehicle in self._connections)
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def _as_float(value: Value) -> float:
     if isinstance(value, str):
         raise EvalError(f"expected a number, got {value!r}")
@@ -645,11 +654,7 @@ def create_environment(
     del clock  # the links take the clock in start(), as every environment does
     if len(urls) == 1 and urls[0] == "sim":
         urls = ["sim"] * len(agents)
-    if len(urls) != len(agents):
-        raise BridgeError(
-            f"{len(urls)} vehicle URLs for {len(agents)} agents: give one per agent, in agent"
-            " order, or a single 'sim'"
-        )
+    # A count that does not match is reported by start(), where agents meet their vehicles.
     connections: list[tuple[str, SimVehicle | None]] = []
     for index, url in enumerate(urls):
         if url == "sim":

@@ -323,8 +323,9 @@ def _drain(client: socket.socket) -> list[mavlink.MAVLink_message]:
 
 def test_one_url_per_agent_or_a_single_sim() -> None:
     clock = VirtualClock()
+    mismatched = create_environment(["sim", "sim", "sim"], ["a", "b"], clock)
     with pytest.raises(BridgeError, match="3 vehicle URLs for 2 agents"):
-        create_environment(["sim", "sim", "sim"], ["a", "b"], clock)
+        mismatched.start(["a", "b"], clock)
     env = create_environment(["sim"], ["a", "b", "c"], clock)
     env.start(["a", "b", "c"], clock)
     try:

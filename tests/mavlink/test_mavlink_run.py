@@ -111,3 +111,11 @@ def test_the_example_completes_with_twenty_percent_packet_loss(seed: int) -> Non
     mas = build_mas(specs, clock=clock, env=env, output=lambda agent, text: lines.append(text))
     assert mas.run(max_cycles=100_000) == "stopMAS"
     assert lines[-1] == "landed and disarmed: mission complete"
+
+
+def test_a_vehicle_url_count_that_does_not_match_the_agents_is_an_error() -> None:
+    code, lines = run(str(EXAMPLE), "--vehicle", "sim", "--vehicle", "sim")
+    assert (code, lines[-1]) == (
+        2,
+        "error: 2 vehicle URLs for 1 agent: give one per agent, in agent order, or a single 'sim'",
+    )
