@@ -65,7 +65,10 @@ class SimVehicle:
         port: int = 0,
         faults: Faults = Faults(),
         speedup: float = 1.0,
+        send_to: tuple[str, int] | None = None,
     ) -> None:
+        """``send_to``: a ground station to talk to from the start, as SITL's
+        ``--serial0 udpclient:HOST:PORT``; otherwise the vehicle answers whoever writes first."""
         self.copter = copter
         self.system_id = system_id
         self.faults = faults
@@ -75,7 +78,7 @@ class SimVehicle:
         self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self._sock.bind((host, port))
         self._sock.setblocking(False)
-        self._peer: tuple[str, int] | None = None
+        self._peer: tuple[str, int] | None = send_to
         self._mav = mavlink.MAVLink(None, srcSystem=system_id, srcComponent=1)
         self._mav.robust_parsing = True
         self._clock_origin_ms: float | None = None

@@ -260,9 +260,27 @@ def test_the_vehicle_sends_only_heartbeats_until_streams_are_requested() -> None
         vehicle.close()
 
 
-def test_a_pymavlink_url_in_wall_time_works_like_a_real_sitl() -> None:
-    """The non-sim path: a vehicle in another thread, reached by a pymavlink URL, on the wall clock."""
-    vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=10.0)  # 10 Hz heartbeats in wall time
+def _free_udp_port() -> int:
+    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    probe.bind(("127.0.0.1", 0))
+    port = probe.getsockname()[1]
+    probe.close()
+    return port
+
+
+@pytest.mark.parametrize("style", ["udpout", "udpin"])
+def test_a_pymavlink_url_in_wall_time_works_like_a_real_sitl(style: str) -> None:
+    """The non-sim path: a vehicle in another thread, reached by a pymavlink URL, on the wall
+    clock; ``udpin`` is the bridge listening and the vehicle sending to it, as SITL's
+    ``--serial0 udpclient:127.0.0.1:PORT``."""
+    # 10x: 10 Hz heartbeats in wall time, so the test takes a fraction of a second.
+    if style == "udpout":
+        vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=10.0)
+        url = vehicle.url
+    else:
+        port = _free_udp_port()
+        vehicle = SimVehicle(Copter(DEFAULT_HOME), speedup=10.0, send_to=("127.0.0.1", port))
+        url = f"udpin:{port}"
     stop = threading.Event()
 
     def run_vehicle() -> None:
@@ -276,7 +294,7 @@ def test_a_pymavlink_url_in_wall_time_works_like_a_real_sitl() -> None:
 
     thread = threading.Thread(target=run_vehicle, daemon=True)
     thread.start()
-    env = create_environment([vehicle.url], ["uav"], WallClock())
+    env = create_environment([url], ["uav"], WallClock())
     assert env.requires_wall_clock
     env.start(["uav"], WallClock())
     results: list[tuple[bool, Literal | None]] = []
