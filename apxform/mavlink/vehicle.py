@@ -310,3 +310,55 @@ class SimVehicle:
         return mav.extended_sys_state_encode(
             mavlink.MAV_VTOL_STATE_UNDEFINED, int(copter.landed_state)
         )
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Run one simulated vehicle in wall time, as a stand-in for ArduCopter SITL.
+
+    ``python -m apxform.mavlink.vehicle --send-to 127.0.0.1:14550`` talks to a ground
+    station (or ``apxform run --vehicle udpin:127.0.0.1:14550 --wall-clock``) the way
+    ``arducopter --serial0 udpclient:127.0.0.1:14550`` does; without ``--send-to`` it
+    listens on ``--port`` and answers whoever writes first.
+    """
+    import argparse
+    import time
+
+    from apxform.mavlink.kinematics import GeoPoint
+
+    parser = argparse.ArgumentParser(
+        prog="python -m apxform.mavlink.vehicle", description=main.__doc__
+    )
+    parser.add_argument("--port", type=int, default=5770, help="UDP port to listen on")
+    parser.add_argument("--send-to", metavar="HOST:PORT", help="ground station to send to")
+    parser.add_argument("--speedup", type=float, default=1.0, help="vehicle seconds per second")
+    parser.add_argument("--sysid", type=int, default=1, help="MAVLink system id")
+    parser.add_argument(
+        "--home", default="-27.6045,-48.5187,10", metavar="LAT,LON,ALT", help="home position"
+    )
+    args = parser.parse_args(argv)
+    lat, lon, alt = (float(part) for part in args.home.split(","))
+    peer = None
+    if args.send_to:
+        host, _, port = args.send_to.rpartition(":")
+        peer = (host or "127.0.0.1", int(port))
+    vehicle = SimVehicle(
+        Copter(GeoPoint(lat, lon, alt)),
+        system_id=args.sysid,
+        port=args.port,
+        speedup=args.speedup,
+        send_to=peer,
+    )
+    host, port = vehicle.address
+    print(f"simulated copter, system id {args.sysid}, on udp {host}:{port}", flush=True)
+    try:
+        while True:
+            vehicle.advance_to(time.monotonic() * 1000.0)
+            time.sleep(0.005)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        vehicle.close()
+
+
+if __name__ == "__main__":
+    main()

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import socket
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -371,3 +373,34 @@ def test_a_setpoint_is_repeated_until_the_next_command(bridge: Make) -> None:
     start = driver.clock.ms
     driver.run_until(lambda: driver.clock.ms - start >= 5000, 6)
     assert abs(copter.north - held) < 1e-6
+
+
+def test_the_standalone_vehicle_answers_a_bridge() -> None:
+    """``python -m apxform.mavlink.vehicle`` stands in for a SITL binary."""
+    command = [sys.executable, "-m", "apxform.mavlink.vehicle", "--port", "0", "--speedup", "10"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
+    try:
+        assert process.stdout is not None
+        banner = process.stdout.readline()
+        assert banner.startswith("simulated copter, system id 1, on udp 127.0.0.1:")
+        port = int(banner.rsplit(":", 1)[1])
+
+        class WallClock:
+            def now(self) -> float:
+                return time.time() * 1000.0
+
+        env = create_environment([f"udpout:127.0.0.1:{port}"], ["uav"], WallClock())
+        env.start(["uav"], WallClock())
+        seen: list[Literal] = []
+        deadline = time.monotonic() + 5.0
+        while time.monotonic() < deadline and not seen:
+            env.step(time.time() * 1000.0)
+            seen = [p.literal for p in env.perceive("uav") if p.literal.functor == "state"]
+            time.sleep(0.01)
+        env.stop()
+        assert seen and seen[-1] == Literal(
+            "state", (string("STABILIZE"), atom("true"), atom("false"))
+        )
+    finally:
+        process.terminate()
+        process.wait(5)
