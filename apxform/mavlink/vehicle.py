@@ -30,7 +30,7 @@ RESEND_MEMORY_S = 5.0
 """How long a command's answer is kept for resends of it (longer than any ACK timeout)."""
 UDP_MAX = 65535
 
-# Message ids the vehicle can stream on request, and how it builds each one.
+# Message ids the vehicle sends on request (SET_MESSAGE_INTERVAL, REQUEST_MESSAGE).
 STREAMABLE = (
     mavlink.MAVLINK_MSG_ID_GLOBAL_POSITION_INT,
     mavlink.MAVLINK_MSG_ID_LOCAL_POSITION_NED,
@@ -40,8 +40,18 @@ STREAMABLE = (
     mavlink.MAVLINK_MSG_ID_HEARTBEAT,
 )
 
-# ArduCopter sets GUIDED_ENABLED in base_mode for the modes that follow GCS targets.
-_AUTONOMOUS = frozenset({CopterMode.AUTO, CopterMode.GUIDED, CopterMode.RTL, CopterMode.LAND})
+# As in ArduCopter's base_mode, GUIDED_ENABLED marks the modes that fly by themselves.
+_AUTONOMOUS = frozenset(
+    {
+        CopterMode.AUTO,
+        CopterMode.GUIDED,
+        CopterMode.RTL,
+        CopterMode.LAND,
+        CopterMode.CIRCLE,
+        CopterMode.SMART_RTL,
+        CopterMode.AUTO_RTL,
+    }
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -152,12 +162,13 @@ class SimVehicle:
 
     def _handle(self, msg: mavlink.MAVLink_message) -> None:
         kind = msg.get_type()
+        sender = (msg.get_srcSystem(), msg.get_srcComponent())
         if kind == "COMMAND_LONG" and self._for_me(msg):
             params = (msg.param1, msg.param2, msg.param3, msg.param4, msg.param5, msg.param6)
-            self._command(msg.command, msg.confirmation, (*params, msg.param7))
+            self._command(sender, msg.command, msg.confirmation, (*params, msg.param7))
         elif kind == "COMMAND_INT" and self._for_me(msg):
             params = (msg.param1, msg.param2, msg.param3, msg.param4, msg.x, msg.y, msg.z)
-            self._command(msg.command, 0, params)
+            self._command(sender, msg.command, 0, params)
         elif kind.startswith("SET_POSITION_TARGET") and self._for_me(msg):
             if msg.type_mask & 0b111:
                 return  # velocity or acceleration targets: not simulated
@@ -169,7 +180,9 @@ class SimVehicle:
     def _for_me(self, msg: mavlink.MAVLink_message) -> bool:
         return msg.target_system in (0, self.system_id)
 
-    def _command(self, command: int, confirmation: int, params: tuple[float, ...]) -> None:
+    def _command(
+        self, sender: tuple[int, int], command: int, confirmation: int, params: tuple[float, ...]
+    ) -> None:
         previous = self._answered.get(command)
         now = self.copter.time_s
         if (
@@ -185,7 +198,7 @@ class SimVehicle:
             self._answered[command] = (params, now, result)
         self._send_status_texts()
         if not self._lost(self.faults.ack_loss):
-            self._send(self._mav.command_ack_encode(command, result, 0, 0, 255, 0))
+            self._send(self._mav.command_ack_encode(command, result, 0, 0, *sender))
 
     def _execute(self, command: int, p: tuple[float, ...]) -> Result:
         copter = self.copter
