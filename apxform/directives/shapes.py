@@ -93,6 +93,8 @@ class _Reveal:
     test: Term | None  # the one-by-one test (``not not b`` / ``not b``), or None
     guard: Term | None  # the relevance formula of a non-general plan, or None
     plan: int  # position of the plan among the goal's plans
+    # earlier reveals that may be the same literal at run time: (key, their guard or None)
+    repeats: tuple[tuple[Term, Term | None], ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -267,7 +269,22 @@ class GoalBuilder:
 
     # ---------------------------------------------------------------- reveal calls
 
-    def _call(self, reveal: _Reveal, threaded: tuple[Term, Var] | None = None) -> BodyLiteral:
+    def _call(self, reveal: _Reveal, threaded: tuple[Term, Var] | None = None) -> BodyFormula:
+        call = self._reveal_call(reveal, threaded)
+        if not reveal.repeats:
+            return call
+        # the same literal after relevance bound the trigger: revealed once (relevant-plans,
+        # end-of-context), decided at run time because keys differ only by entry variables
+        same = [
+            BinOp("==", reveal.key, key) if guard is None else BinOp("&", guard, BinOp("==", reveal.key, key))
+            for key, guard in reveal.repeats
+        ]
+        condition = same[0]
+        for test in same[1:]:
+            condition = BinOp("|", condition, test)
+        return If(((UnOp("not", condition), Body((call,))),))
+
+    def _reveal_call(self, reveal: _Reveal, threaded: tuple[Term, Var] | None) -> BodyLiteral:
         lifetime = _number(reveal.lifetime)
         if self.runtime == "portable":
             subject: tuple[Term, ...] = (reveal.literal,)
@@ -392,7 +409,8 @@ class GoalBuilder:
             label = label_atom(number)
             reveals = self._reveals(number, goal_plan)
             if self.options.expiry != "time":
-                reveals = _dedup_within(reveals)
+                # threaded reveals compare keys at run time already
+                reveals = _dedup_within(reveals, dynamic=not threaded)
             trigger_annots: tuple[Term, ...] = (AP, label)
             done: Term | None = None
             if threaded:
@@ -526,23 +544,46 @@ def _key(literal: Literal, bound: set[str]) -> Term:
 
 
 def _dedup_grouped(reveals: list[_Reveal]) -> list[_Reveal]:
-    """Drop a reveal already made earlier in the same deliberation (relevant-plans)."""
+    """Drop a reveal already made earlier in the same deliberation (relevant-plans).
+
+    A reveal that may equal an earlier one only at run time (keys with variables
+    bound by relevance, or an earlier plan that may not be relevant) keeps the
+    earlier keys in ``repeats`` for a run-time test.
+    """
     kept: list[_Reveal] = []
     for reveal in reveals:
-        if any(k.key == reveal.key and (k.guard is None or k.plan == reveal.plan) for k in kept):
+        if any(k.key == reveal.key and (k.guard is None or k.guard == reveal.guard) for k in kept):
             continue
-        kept.append(reveal)
+        repeats = tuple(
+            (k.key, None if k.guard == reveal.guard else k.guard)
+            for k in kept
+            if _may_equal(k.key, reveal.key)
+        )
+        kept.append(dataclasses.replace(reveal, repeats=repeats))
     return kept
 
 
-def _dedup_within(reveals: list[_Reveal]) -> list[_Reveal]:
-    """Drop a reveal of a literal the same plan already revealed (end-of-context, relevant-plans)."""
+def _dedup_within(reveals: list[_Reveal], dynamic: bool = True) -> list[_Reveal]:
+    """Drop a reveal of a literal the same plan already revealed (end-of-context, relevant-plans).
+
+    With ``dynamic``, keys that may be equal at run time are tested then (``repeats``).
+    """
     kept: list[_Reveal] = []
     for reveal in reveals:
         if any(k.key == reveal.key for k in kept):
             continue
-        kept.append(reveal)
+        repeats = tuple((k.key, None) for k in kept if dynamic and _may_equal(k.key, reveal.key))
+        kept.append(dataclasses.replace(reveal, repeats=repeats))
     return kept
+
+
+def _may_equal(a: Term, b: Term) -> bool:
+    """Two reveal keys that could stand for the same literal once relevance bound variables."""
+    if not (isinstance(a, Literal) and isinstance(b, Literal)):
+        return False
+    if (a.functor, a.arity, a.negated, a.namespace) != (b.functor, b.arity, b.negated, b.namespace):
+        return False
+    return a == b or any(isinstance(t, Var) for t in (*walk_term(a), *walk_term(b)))
 
 
 def _conj(terms: list[Term]) -> Term:
