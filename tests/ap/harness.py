@@ -204,10 +204,16 @@ def strip_annotations(text: str) -> str:
 def observed(run: Run, agent: str) -> list[Event]:
     """The §4 events of ``agent``: actions, prints, reveals, original plans chosen, failures."""
     out: list[Event] = []
+    provenance = run.provenance if agent == "a" else None
+    generated = False  # the last record was a generated plan: its reveal is no AP plan's
     for record in run.trace.records:
         if record.agent != agent:
             continue
-        event = _observe(record, run.provenance if agent == "a" else None)
+        if record.kind == "reveal" and generated:
+            generated = False
+            continue
+        event = _observe(record, provenance)
+        generated = record.kind == "plan" and event is None
         if event is not None:
             out.append((int(record.time - run.start), record.kind, event))
     return out

@@ -29,13 +29,15 @@ PER_COMBINATION = int(os.environ.get("APXFORM_HYPOTHESIS_EXAMPLES", "0")) or 4
 
 def assert_same_behaviour(case: Case, options: Options, runtime: str) -> None:
     """Both runs stop the same way and every agent's observed events are equal."""
-    note(case.describe())
     direct = run_direct(case, options)
     plain = run_plain(case, options, runtime)
     assert direct.stopped == plain.stopped
     for agent in ("a", "b"):
         expected, actual = observed(direct, agent), observed(plain, agent)
-        assert actual == expected, f"agent {agent}: {first_difference(expected, actual)}"
+        assert actual == expected, (
+            f"{options.describe()} runtime={runtime} agent {agent}: "
+            f"{first_difference(expected, actual)}"
+        )
 
 
 def _ids(options: Options) -> str:
@@ -49,6 +51,7 @@ def test_rewrite_on_plain_cycle_behaves_like_direct_mode(options: Options) -> No
     @settings(max_examples=PER_COMBINATION)
     @given(cases(annotation=options.annotation), st.sampled_from(RUNTIMES))
     def check(case: Case, runtime: str) -> None:
+        note(case.describe())
         assert_same_behaviour(case, options, runtime)
 
     check()
