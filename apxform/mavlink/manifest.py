@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -60,6 +60,7 @@ class Name:
     """An action argument, a message field, or (resolved at load time) an enum constant."""
 
     name: str
+    offset: int = field(default=0, compare=False)  # in the expression text, for errors
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,6 +68,7 @@ class Special:
     """``$connected``: a fact about the link rather than a message field."""
 
     name: str
+    offset: int = field(default=0, compare=False)
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,6 +77,7 @@ class Lookup:
 
     table: str
     arg: Expr
+    offset: int = field(default=0, compare=False)
 
 
 @dataclass(frozen=True, slots=True)
@@ -230,13 +233,13 @@ class _ExprParser:
             return Num(int(text, 16) if text[:2] in ("0x", "0X") else _parse_decimal(text))
         if kind == "name":
             if text.startswith("$"):
-                return Special(text[1:])
+                return Special(text[1:], offset)
             if self._take("("):
                 arg = self._cmp()
                 if not self._take(")"):
                     raise _ExprSyntaxError(self._peek()[2], "')' expected")
-                return Lookup(text, arg)
-            return Name(text)
+                return Lookup(text, arg, offset)
+            return Name(text, offset)
         if text == "(":
             inner = self._cmp()
             if not self._take(")"):
@@ -344,6 +347,16 @@ class _Entry:
     line: int
     column: int  # 1-based column of the value's first character
     offset: int  # file offset of the value's first character
+    continued: list[tuple[int, int]] = field(default_factory=list)
+    """(index in ``value``, file offset) where each continuation line's text starts."""
+
+    def file_offset(self, index: int) -> int:
+        """The file offset of character ``index`` of the (joined) value."""
+        base_index, base_offset = 0, self.offset
+        for start, offset in self.continued:
+            if index >= start:
+                base_index, base_offset = start, offset
+        return base_offset + index - base_index
 
 
 @dataclass(slots=True)
@@ -386,7 +399,10 @@ class _Reader:
                 sections.append(_Section(stripped[1:-1].strip(), number, start + indent, []))
             elif indent and sections and sections[-1].entries:
                 # An indented line continues the previous value, as configparser reads it.
-                sections[-1].entries[-1].value += " " + stripped
+                entry = sections[-1].entries[-1]
+                entry.value += " "
+                entry.continued.append((len(entry.value), start + indent))
+                entry.value += _strip_comment(stripped)
             elif not sections:
                 self.error(start + indent, len(stripped), "key outside any section")
             elif "=" not in raw:
@@ -476,7 +492,7 @@ class _Builder:
         self.reader.error(section.offset, len(section.header) + 2, message)
 
     def _at(self, entry: _Entry, message: str, offset: int = 0, length: int | None = None) -> None:
-        self.reader.error(entry.offset + offset, length or max(len(entry.value), 1), message)
+        self.reader.error(entry.file_offset(offset), length or max(len(entry.value), 1), message)
 
     def _check_duplicate_keys(self, section: _Section) -> None:
         keys: set[str] = set()
@@ -500,11 +516,9 @@ class _Builder:
         except _ExprSyntaxError as exc:
             self._at(entry, f"bad expression: {exc}", offset + exc.offset, 1)
             return None
-        return self._resolve(entry, expr, names, offset, text)
+        return self._resolve(entry, expr, names, offset)
 
-    def _resolve(
-        self, entry: _Entry, expr: Expr, names: set[str], offset: int, text: str
-    ) -> Expr | None:
+    def _resolve(self, entry: _Entry, expr: Expr, names: set[str], offset: int) -> Expr | None:
         """Check every name; turn enum names into numbers."""
         if isinstance(expr, Name):
             if expr.name in names:
@@ -512,35 +526,35 @@ class _Builder:
             constant = _constant(expr.name)
             if constant is not None:
                 return Num(constant)
-            where = text.find(expr.name)
             known = ", ".join(sorted(names)) or "none"
             self._at(
                 entry,
                 f"unknown name {expr.name!r} (known here: {known}; or a MAVLink enum constant)",
-                offset + max(where, 0),
+                offset + expr.offset,
                 len(expr.name),
             )
             return None
         if isinstance(expr, Special):
             if "$" + expr.name in names:
                 return expr
-            self._at(entry, f"unknown link fact '${expr.name}' (only $connected)", offset)
+            where = offset + expr.offset
+            message = f"unknown link fact '${expr.name}' (only $connected)"
+            self._at(entry, message, where, len(expr.name) + 1)
             return None
         if isinstance(expr, Lookup):
             if expr.table not in self.tables:
-                where = text.find(expr.table)
                 self._at(
-                    entry, f"unknown table {expr.table!r}", offset + max(where, 0), len(expr.table)
+                    entry, f"unknown table {expr.table!r}", offset + expr.offset, len(expr.table)
                 )
                 return None
-            arg = self._resolve(entry, expr.arg, names, offset, text)
-            return Lookup(expr.table, arg) if arg is not None else None
+            arg = self._resolve(entry, expr.arg, names, offset)
+            return Lookup(expr.table, arg, expr.offset) if arg is not None else None
         if isinstance(expr, Neg):
-            inner = self._resolve(entry, expr.operand, names, offset, text)
+            inner = self._resolve(entry, expr.operand, names, offset)
             return Neg(inner) if inner is not None else None
         if isinstance(expr, BinExpr):
-            left = self._resolve(entry, expr.left, names, offset, text)
-            right = self._resolve(entry, expr.right, names, offset, text)
+            left = self._resolve(entry, expr.left, names, offset)
+            right = self._resolve(entry, expr.right, names, offset)
             return BinExpr(expr.op, left, right) if left is not None and right is not None else None
         return expr
 

@@ -216,3 +216,17 @@ def test_expressions_follow_the_usual_precedence(expression: str) -> None:
     spec = parse_manifest(f"[action a]\ncommand = MAV_CMD_NAV_LAND\nparam1 = {expression}\n")
     ((_, expr),) = spec.actions["a"].fields
     assert evaluate(expr, {}, {}) == eval(expression)  # only digits, parentheses and + - *
+
+
+def test_errors_on_continuation_lines_point_into_them() -> None:
+    text = "[percept p]\nmessage = GLOBAL_POSITION_INT\nargs = lat / 1e7,\n    lon / 1e7, alt_x\n"
+    expected = (
+        "m.ini:4:16: unknown name 'alt_x' (known here: $connected, alt, hdg, lat, lon,"
+        " relative_alt, time_boot_ms, vx, vy, vz; or a MAVLink enum constant)"
+    )
+    assert located_errors(text) == [expected]
+
+
+def test_a_name_is_located_where_it_is_not_where_it_first_appears_as_text() -> None:
+    text = "[action a]\nargs = Al\ncommand = MAV_CMD_NAV_TAKEOFF\nparam7 = Al + Alt\n"
+    assert located_errors(text)[0].startswith("m.ini:4:15: unknown name 'Alt'")
