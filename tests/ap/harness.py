@@ -151,29 +151,49 @@ def run_programs(
     return Run(trace, stopped, start, provenance)
 
 
-def parse_case(case: Case) -> tuple[Program, Program | None]:
+Parsed = tuple[Program, Program | None]
+"""Agent ``a``'s and agent ``b``'s parsed programs."""
+
+
+def parse_case(case: Case) -> Parsed:
     """The case's programs, parsed."""
     sender = parse_program(case.sender, "b.asl") if case.sender is not None else None
     return parse_program(case.agent, "a.asl"), sender
 
 
-def run_direct(case: Case, options: Options) -> Run:
+def run_direct(case: Case, options: Options, parsed: Parsed | None = None) -> Run:
     """The original program on the direct-AP cycle."""
-    agent, sender = parse_case(case)
+    agent, sender = parsed or parse_case(case)
     return run_programs(agent, sender, case, lambda: DirectSelection(options))
 
 
-def run_plain(case: Case, options: Options, runtime: str = "internal-action") -> Run:
+def run_plain(
+    case: Case, options: Options, runtime: str = "internal-action", parsed: Parsed | None = None
+) -> Run:
     """The rewritten program on the plain cycle."""
-    agent, sender = parse_case(case)
+    agent, sender = parsed or parse_case(case)
     result = rewrite(agent, options, runtime)
     return run_programs(result.program, sender, case, None, result.provenance)
 
 
-def run_unchanged(case: Case) -> Run:
+def run_unchanged(case: Case, parsed: Parsed | None = None) -> Run:
     """The original program on the plain cycle (no rewrite)."""
-    agent, sender = parse_case(case)
+    agent, sender = parsed or parse_case(case)
     return run_programs(agent, sender, case)
+
+
+def compare(case: Case, options: Options, runtime: str, parsed: Parsed | None = None) -> str | None:
+    """None when both runs behave the same, else where they part."""
+    parsed = parsed or parse_case(case)
+    direct = run_direct(case, options, parsed)
+    plain = run_plain(case, options, runtime, parsed)
+    if direct.stopped != plain.stopped:
+        return f"stopped: direct {direct.stopped}, plain {plain.stopped}"
+    for agent in ("a", "b"):
+        expected, actual = observed(direct, agent), observed(plain, agent)
+        if actual != expected:
+            return f"agent {agent}: {first_difference(expected, actual)}"
+    return None
 
 
 # ---------------------------------------------------------------- what is observed

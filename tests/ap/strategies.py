@@ -304,7 +304,7 @@ def cases(draw, annotation: str = "beliefs", ap: bool = True) -> Case:
     if draw(st.booleans()) or not steps:
         initial = f"!{_call(draw, goals[0], [])}."
     for slot, kind in enumerate(steps, start=1):
-        target = draw(st.sampled_from(goals))
+        target = draw(st.sampled_from([goals[0], *goals]))
         call = _call(draw, target, [])
         if kind == "send":
             sender_steps.append(f"+!s{slot} <- .wait({slot * SLOT}); .send(a, achieve, {call}).")
@@ -335,7 +335,8 @@ def _script(draw, slots: int) -> tuple[Change, ...]:
     for slot in range(slots + 1):
         base = slot * SLOT
         for _ in range(draw(st.integers(0, 3))):
-            offset = draw(st.sampled_from((0, 5, 50, 120, 400, 1500, 3000)))
+            # never a multiple of 5: every wait is one, so no change coincides with an activity step
+            offset = draw(st.sampled_from((3, 8, 53, 123, 403, 1503, 3003)))
             kind = draw(st.sampled_from(("appear", "vanish", "move", "push", "y+", "y-")))
             t = base + offset
             if kind == "appear":
@@ -350,6 +351,6 @@ def _script(draw, slots: int) -> tuple[Change, ...]:
                 changes.append(Change(t, "percept" + kind[1], "y"))
         if draw(st.booleans()):
             op = draw(st.sampled_from(("percept+", "percept-")))
-            changes.append(Change(base + SLOT // 2, op, "alarm"))
+            changes.append(Change(base + SLOT // 2 + 3, op, "alarm"))
     changes.sort(key=lambda c: c.time)
     return tuple(changes)

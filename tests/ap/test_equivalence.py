@@ -17,7 +17,7 @@ from apxform.directives import Options, all_valid_options, rewrite
 from apxform.syntax.parser import parse_program
 from apxform.syntax.printer import print_program
 
-from .harness import first_difference, observed, parse_case, run_direct, run_plain, run_unchanged
+from .harness import compare, parse_case, run_direct, run_unchanged
 from .strategies import Case, cases
 
 COMBINATIONS = all_valid_options()
@@ -29,15 +29,8 @@ PER_COMBINATION = int(os.environ.get("APXFORM_HYPOTHESIS_EXAMPLES", "0")) or 4
 
 def assert_same_behaviour(case: Case, options: Options, runtime: str) -> None:
     """Both runs stop the same way and every agent's observed events are equal."""
-    direct = run_direct(case, options)
-    plain = run_plain(case, options, runtime)
-    assert direct.stopped == plain.stopped
-    for agent in ("a", "b"):
-        expected, actual = observed(direct, agent), observed(plain, agent)
-        assert actual == expected, (
-            f"{options.describe()} runtime={runtime} agent {agent}: "
-            f"{first_difference(expected, actual)}"
-        )
+    difference = compare(case, options, runtime)
+    assert difference is None, f"{options.describe()} runtime={runtime}: {difference}"
 
 
 def _ids(options: Options) -> str:
