@@ -19,8 +19,9 @@ from pathlib import Path
 from apxform.directives import Options, rewrite
 from apxform.experiments.scenarios import Row, Scenario
 from apxform.interpreter.project import AgentSpec, specs_from_mas2j
-from apxform.syntax.ast import Literal, Number, Program
+from apxform.syntax.ast import Belief, Literal, Number, Program
 from apxform.syntax.errors import DiagnosticError, error
+from apxform.syntax.parser import parse_program
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[2] / "examples" / "sar"
 """Where the agents live in a source checkout."""
@@ -86,6 +87,31 @@ def with_lifetimes(program: Program, lifetimes: Mapping[str, int]) -> Program:
     return mapped
 
 
+def with_beliefs(program: Program, beliefs: str) -> Program:
+    """``program`` with each initial belief replaced by the one of ``beliefs`` (AgentSpeak
+    text) with the same functor and arity; beliefs it does not have are added first.
+
+    >>> from apxform.syntax.parser import parse_program
+    >>> from apxform.syntax.printer import print_program
+    >>> p = parse_program("a(1). b(2). !g.")
+    >>> print(print_program(with_beliefs(p, "b(3).")).split())
+    ['a(1).', 'b(3).', '!g.']
+    """
+    if not beliefs.strip():
+        return program
+    new = {
+        item.literal.indicator: item
+        for item in parse_program(beliefs, "<beliefs>").items
+        if isinstance(item, Belief)
+    }
+    items = []
+    for item in program.items:
+        if isinstance(item, Belief) and item.literal.indicator in new:
+            item = new.pop(item.literal.indicator)
+        items.append(item)
+    return dataclasses.replace(program, items=(*new.values(), *items), source=None)
+
+
 def lifetimes_for(row: Row, role: str) -> dict[str, int]:
     """The lifetimes ``row`` gives the scout or a rescuer."""
     lifetimes: dict[str, int] = {}
@@ -119,6 +145,8 @@ def _mission_agents(scenario: Scenario, row: Row, directory: str) -> tuple[Agent
         role = role_of(spec.name)
         if role not in rewritten:
             program = spec.program
+            if role == "scout":
+                program = with_beliefs(program, scenario.scout_beliefs)
             if row.approach is not None:
                 program = with_lifetimes(program, lifetimes_for(row, role))
                 outcome = rewrite(program, Options.preset(row.approach))

@@ -121,7 +121,12 @@ class SarEnvironment:
             raise StopMAS()
 
     def next_wakeup(self) -> float | None:
-        """The earliest of the vehicles' next telemetry and the world's next event."""
+        """Now when percepts wait to be perceived, else the earliest of the vehicles'
+        next telemetry and the world's next event."""
+        if any(self._buffers.values()):
+            # The interpreter steps the world after the agents' cycles: without this,
+            # a detection made at a jump target would be perceived only at the next one.
+            return self._now
         times = [t for t in (self.inner.next_wakeup(),) if t is not None]
         world_next = self.world.next_event_time()
         if world_next is not None:

@@ -51,7 +51,7 @@ class MissionSetup:
         ("rescuer2", -3.0, -2.5),
     )
     scout_speed: float = 3.0
-    rescuer_speed: float = 3.0
+    rescuer_speed: float = 2.0
     speed_spread: float = 0.05
     """Each vehicle's speed is scaled by a factor drawn once per run from ``1 ± spread``."""
     leg_jitter: float = 0.03
@@ -134,7 +134,7 @@ def build_environment(
     vehicles = _vehicle_specs(setup, seed, run)
     homes = {name: (x, y) for name, x, y in setup.homes}
     config = world_config or WorldConfig(
-        victims=thesis_victims(row.setup),
+        victims=scenario.victims if scenario.victims is not None else thesis_victims(row.setup),
         comm_range=scenario.comm_range,
         detection_delay_ms=setup.detection_delay_ms,
         position_sigma=setup.position_sigma,

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from apxform.experiments.world import VictimSpec
+
 
 @dataclass(frozen=True, slots=True)
 class ThesisResult:
@@ -57,6 +59,11 @@ class Scenario:
     rows: tuple[Row, ...]
     mission_ms: float = 240_000.0
     """Mission time limit; missions normally end earlier, when everyone is home."""
+    victims: tuple[VictimSpec, ...] | None = None
+    """Victims other than the thesis's six (``None``: figure 5.7 with the row's setup)."""
+    scout_beliefs: str = ""
+    """Initial beliefs that replace the scout's own of the same name (e.g. a smaller
+    ``search_area``), as AgentSpeak text."""
 
     def row(self, experiment: int) -> Row:
         """The row with this experiment number."""

@@ -53,14 +53,20 @@ def make_env(comm_range: float | None = None) -> tuple[SarEnvironment, Clock]:
     return env, clock
 
 
-def run(env: SarEnvironment, clock: Clock, ms: float) -> None:
+def run(env: SarEnvironment, clock: Clock, ms: float) -> dict[str, list[Percept]]:
+    """Advance as the interpreter does, reading percepts; returns what each agent read."""
     end = clock.t + ms
+    unread: dict[str, list[Percept]] = {name: [] for name in HOMES}
     while True:
+        for name in HOMES:
+            unread[name].extend(env.perceive(name))
         wake = env.next_wakeup()
         if wake is None or wake > end:
             clock.t = end
             env.step(end)
-            return
+            for name in HOMES:
+                unread[name].extend(env.perceive(name))
+            return unread
         clock.t = max(wake, clock.t)
         env.step(clock.t)
 
@@ -73,25 +79,23 @@ def act(env: SarEnvironment, agent: str, action: Literal) -> tuple[bool, Literal
 
 
 def local_pos(percepts: list[Percept]) -> tuple[float, ...]:
-    [p] = [p for p in percepts if p.literal.functor == "local_pos"]
+    p = [p for p in percepts if p.literal.functor == "local_pos"][-1]
     return tuple(a.value for a in p.literal.args)  # type: ignore[union-attr]
 
 
-def take_off(env: SarEnvironment, clock: Clock, agent: str, alt: float) -> None:
+def take_off(env: SarEnvironment, clock: Clock, agent: str, alt: float) -> dict[str, list[Percept]]:
     assert act(env, agent, lit("set_mode", "GUIDED")) == (True, None)
     assert act(env, agent, lit("arm_motors", True)) == (True, None)
     assert act(env, agent, lit("takeoff", alt)) == (True, None)
-    run(env, clock, 3000)
+    return run(env, clock, 3000)
 
 
 def test_local_pos_is_in_the_mission_frame() -> None:
     env, clock = make_env()
     assert local_pos(env.perceive("r1")) == (3.0, -2.5, 0.0)
-    take_off(env, clock, "r1", 2.0)
-    assert local_pos(env.perceive("r1")) == (3.0, -2.5, 2.0)
+    assert local_pos(take_off(env, clock, "r1", 2.0)["r1"]) == (3.0, -2.5, 2.0)
     assert act(env, "r1", lit("setpoint_local", 3.0, 4.0, 2.0))[0]
-    run(env, clock, 3000)
-    assert local_pos(env.perceive("r1")) == (3.0, 4.0, 2.0)
+    assert local_pos(run(env, clock, 3000)["r1"]) == (3.0, 4.0, 2.0)
     assert env.positions["r1"] == (3.0, 4.0, 2.0)
 
 
@@ -106,10 +110,8 @@ def test_camera_switch_reveals_victim_under_the_vehicle() -> None:
     take_off(env, clock, "r1", 2.0)
     act(env, "r1", lit("setpoint_local", 3.0, 4.0, 2.0))
     run(env, clock, 3000)
-    env.perceive("r1")
     assert act(env, "r1", lit("camera_switch", True)) == (True, None)
-    run(env, clock, 100)
-    seen = [p for p in env.perceive("r1") if p.literal.functor == "victim"]
+    seen = [p for p in run(env, clock, 100)["r1"] if p.literal.functor == "victim"]
     assert [p.mode for p in seen] == ["add"]
 
 
@@ -146,6 +148,9 @@ def test_mission_ends_when_scout_landed_and_all_quiet() -> None:
     assert env.finished()
 
 
-def test_clock_can_jump_when_nothing_flies() -> None:
-    env, _ = make_env()
+def test_unread_percepts_wake_now_then_the_clock_can_jump_when_nothing_flies() -> None:
+    env, clock = make_env()
+    assert env.next_wakeup() == clock.t  # the first telemetry is waiting
+    env.perceive("scout")
+    env.perceive("r1")
     assert env.next_wakeup() is None

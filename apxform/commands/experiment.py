@@ -1,0 +1,131 @@
+"""``apxform experiment``: the thesis's search-and-rescue study (Tables 5.7–5.9).
+
+Runs every row of a scenario's table ``--runs`` times, prints our table in
+the thesis's columns and the thesis's own beside it, and writes
+``<scenario>.csv`` (one line per mission), ``<scenario>.json`` and, when
+matplotlib is installed, ``<scenario>.png`` into ``--out``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from apxform.syntax.errors import DiagnosticError, render
+
+
+@click.command()
+@click.argument("scenario", type=click.Choice(["scenario1", "scenario2", "scenario3"]))
+@click.option(
+    "--runs",
+    type=click.IntRange(1),
+    default=5,
+    show_default=True,
+    help="Missions per row (the thesis flew 5).",
+)
+@click.option(
+    "--seed",
+    type=int,
+    default=0,
+    show_default=True,
+    help="Noise seed; run k of every row meets the same noise.",
+)
+@click.option(
+    "--jobs", type=click.IntRange(1), default=1, show_default=True, help="Worker processes."
+)
+@click.option(
+    "--backend",
+    type=click.Choice(["inprocess", "mavlink"]),
+    default="inprocess",
+    show_default=True,
+    help="inprocess: kinematics stepped directly; mavlink: the MAVLink bridge and "
+    "simulated vehicles over loopback UDP.",
+)
+@click.option(
+    "--out",
+    "out_dir",
+    type=click.Path(file_okay=False),
+    default="results",
+    show_default=True,
+    help="Directory for the CSV, JSON and PNG files.",
+)
+@click.option(
+    "--experiment",
+    "experiments",
+    type=int,
+    multiple=True,
+    help="Only this row of the table (repeatable).",
+)
+@click.option(
+    "--agents",
+    "agents_directory",
+    type=click.Path(file_okay=False),
+    default=None,
+    help="Directory with the SAR agents and .mas2j files (default: examples/sar).",
+)
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+def experiment(
+    scenario: str,
+    runs: int,
+    seed: int,
+    jobs: int,
+    backend: str,
+    out_dir: str,
+    experiments: tuple[int, ...],
+    agents_directory: str | None,
+    quiet: bool,
+) -> None:
+    """Run the thesis's search-and-rescue SCENARIO and compare with its table."""
+    from apxform.experiments import report
+    from apxform.experiments.agents import agents_dir
+    from apxform.experiments.runner import plan_tasks, run_tasks
+    from apxform.experiments.scenarios import SCENARIOS
+    from apxform.experiments.stats import format_table, table_rows, thesis_rows
+
+    chosen = SCENARIOS[scenario]
+    known = {r.experiment for r in chosen.rows}
+    unknown = sorted(set(experiments) - known)
+    if unknown:
+        raise click.BadParameter(
+            f"{chosen.table} has experiments {min(known)}-{max(known)}, not {unknown[0]}",
+            param_hint="--experiment",
+        )
+    try:
+        directory = str(agents_dir(agents_directory))
+    except DiagnosticError as exc:
+        for d in exc.diagnostics:
+            click.echo(render(d, None), err=True)
+        sys.exit(2)
+    tasks = plan_tasks(chosen, runs, seed, backend, experiments or None, directory)
+    try:
+        if quiet:
+            results = run_tasks(tasks, jobs)
+        else:
+            with click.progressbar(
+                length=len(tasks), label=f"{scenario} ({backend})", file=sys.stderr
+            ) as bar:
+                results = run_tasks(tasks, jobs, on_done=lambda _: bar.update(1))
+    except DiagnosticError as exc:
+        for d in exc.diagnostics:
+            source = d.span and Path(str(d.span.file))
+            text = source.read_text(encoding="utf-8") if source and source.is_file() else None
+            click.echo(render(d, text), err=True)
+        sys.exit(2)
+    summaries = report.summarize_results(chosen, results)
+    click.echo(f"{chosen.title}\n")
+    click.echo(f"apxform ({backend}, {runs} runs per row, seed {seed}):")
+    click.echo(format_table(chosen, table_rows(chosen, summaries)))
+    shown = {s.row.experiment for s in summaries}
+    click.echo(f"\nthesis, {chosen.table}:")
+    click.echo(format_table(chosen, [c for c in thesis_rows(chosen) if int(c[0]) in shown]))
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    report.write_csv(out / f"{scenario}.csv", results)
+    settings = {"runs": runs, "seed": seed, "backend": backend, "jobs": jobs}
+    report.write_json(out / f"{scenario}.json", chosen, results, summaries, settings)
+    written = [f"{scenario}.csv", f"{scenario}.json"]
+    if report.write_chart(out / f"{scenario}.png", chosen, summaries):
+        written.append(f"{scenario}.png")
+    click.echo(f"\nwrote {', '.join(str(out / w) for w in written)}")

@@ -1,0 +1,121 @@
+"""Whole missions: the SAR agents on the interpreter, over both vehicle back-ends."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+from click.testing import CliRunner
+
+from apxform.cli import cli
+from apxform.experiments.agents import mission_agents
+from apxform.experiments.runner import plan_tasks, run_mission
+from apxform.experiments.scenarios import SCENARIO1, SCENARIO2, Row, Scenario
+from apxform.experiments.world import VictimSpec
+from apxform.syntax.printer import print_program
+
+# A short mission: two stripes over a 4 m wide strip, one victim on the second.
+SMALL_AREA = "search_area(-2, 2.5, 2, 4). comm_spot(0, 2)."
+
+
+def small(victim: VictimSpec, rows: tuple[Row, ...], comm_range: float | None = None) -> Scenario:
+    return dataclasses.replace(
+        SCENARIO1,
+        name="small",
+        comm_range=comm_range,
+        rows=rows,
+        victims=(victim,),
+        scout_beliefs=SMALL_AREA,
+        mission_ms=60_000.0,
+    )
+
+
+PASSIVE = Row(1, None, None)
+AP = Row(2, 3, None, victim_lifetime=1000)
+
+
+@pytest.mark.parametrize("backend", ["inprocess", "mavlink"])
+def test_short_mission_rescues_the_victim_on_each_backend(backend: str) -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0), (PASSIVE,))
+    result = run_mission(scenario, PASSIVE, run=1, seed=3, backend=backend, keep_log=True)
+    assert (result.rescued, result.buoys, result.drowned) == (1, 1, 0)
+    assert result.ended == "everyone home"
+    kinds = [e.kind for e in result.events]
+    assert kinds.index("detected") < kinds.index("buoy_dropped") < kinds.index("reloaded")
+    assert any("I am rescuing v1" in line for line in result.log)
+
+
+def test_without_ap_a_buoy_goes_to_a_drowned_victim() -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0, drowns_at=7_000), (PASSIVE,))
+    result = run_mission(scenario, PASSIVE, run=1)
+    assert (result.rescued, result.buoys, result.wasted_buoys) == (0, 1, 1)
+
+
+def test_with_ap_the_rescuer_looks_first_and_keeps_its_buoy() -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0, drowns_at=7_000), (AP,))
+    result = run_mission(scenario, AP, run=1, keep_log=True)
+    assert (result.rescued, result.buoys) == (0, 0)
+    assert any("looking for v1" in line for line in result.log)
+    assert any("victim v1 not found" in line for line in result.log)
+
+
+def test_with_ap_a_living_victim_is_seen_again_and_rescued() -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0), (AP,))
+    result = run_mission(scenario, AP, run=1, keep_log=True)
+    assert (result.rescued, result.buoys) == (1, 1)
+    assert any("looking for v1" in line for line in result.log)
+
+
+def test_out_of_radio_range_the_rescuers_never_hear_of_the_victim() -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0), (PASSIVE,), comm_range=1.0)
+    result = run_mission(scenario, PASSIVE, run=1)
+    assert (result.rescued, result.buoys) == (0, 0)
+
+
+def test_same_seed_and_run_repeat_exactly_other_runs_differ() -> None:
+    scenario = small(VictimSpec("v1", 0.0, 4.0), (PASSIVE,))
+    a, b = (run_mission(scenario, PASSIVE, run=1, seed=7) for _ in range(2))
+    c = run_mission(scenario, PASSIVE, run=2, seed=7)
+    assert a.events == b.events and a.mission_ms == b.mission_ms
+    assert a.events != c.events
+
+
+def test_row_lifetimes_and_approach_reach_the_agents() -> None:
+    row = SCENARIO1.row(2)  # approach 3, victim lifetime 25000
+    specs = mission_agents(SCENARIO1, row)
+    assert [s.name for s in specs] == ["scout", "rescuer1", "rescuer2"]
+    rescuer = print_program(specs[1].program)
+    assert "victim_position(N, _, _)[ap(25000)]" in rescuer
+    assert "+!drop_buoy(N)[rp, l_1]" in rescuer  # rewritten with approach 3's chains
+    assert "ap(" not in print_program(specs[0].program)
+
+
+def test_tasks_cover_every_row_and_run_in_table_order() -> None:
+    tasks = plan_tasks(SCENARIO2, runs=2, seed=1, backend="inprocess")
+    assert [(t.experiment, t.run) for t in tasks][:3] == [(1, 1), (1, 2), (2, 1)]
+    assert len(tasks) == 10
+
+
+def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: object) -> None:
+    runner = CliRunner()
+    result = runner.invoke(
+        cli,
+        ["experiment", "scenario1", "--runs", "1", "--experiment", "5", "--quiet",
+         "--out", str(tmp_path)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    assert "apxform (inprocess, 1 runs per row, seed 0):" in result.output
+    assert "thesis, Table 5.7:" in result.output
+    document = json.loads((tmp_path / "scenario1.json").read_text())  # type: ignore[operator]
+    [row] = document["rows"]
+    assert row["experiment"] == 5 and row["thesis"]["rescued"]["mean"] == 6.0
+    lines = (tmp_path / "scenario1.csv").read_text().splitlines()  # type: ignore[operator]
+    assert lines[0].startswith("scenario,experiment,run,seed,backend,rescued,buoys")
+    assert len(lines) == 2
+
+
+def test_experiment_command_refuses_an_unknown_row() -> None:
+    result = CliRunner().invoke(cli, ["experiment", "scenario2", "--experiment", "9"])
+    assert result.exit_code == 2
+    assert "Table 5.8 has experiments 1-5" in result.output
