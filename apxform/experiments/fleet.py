@@ -108,6 +108,7 @@ class InProcessFleet:
             for name, spec in vehicles.items()
         }
         self._last: dict[str, dict[tuple[str, int], Literal]] = {n: {} for n in self.copters}
+        self._seen: dict[str, tuple[float, CopterMode, bool]] = {}
         self._now = 0.0
         self._next_telemetry = 0.0
 
@@ -165,6 +166,11 @@ class InProcessFleet:
         copter = self.copters.get(agent)
         if copter is None:
             return []
+        # Telemetry changes only when time passes or a command changes mode or arming.
+        key = (copter.time_s, copter.mode, copter.armed)
+        if self._seen.get(agent) == key:
+            return []
+        self._seen[agent] = key
         last = self._last[agent]
         changes = []
         for literal in telemetry(copter):
