@@ -401,13 +401,13 @@ class _Rewrite:
             )
         return tuple(kept)
 
-    def _no_op_reveals(self) -> list[Plan]:
-        """``+?b(A1..)[ap] : not (b(t..) = b(A1..)) & ... .`` where no AP plan may be relevant.
+    def _no_op_reveals(self, needs: set[str]) -> list[Plan]:
+        """``+!update(b(A1..)[ap(T)])[ap] : not b(t..) = b(A1..) & ... .`` and the like.
 
         Revealing a literal that no AP plan is relevant to is a no-op (AP-SEMANTICS.md
         section 1), but Jason fails a test goal without a relevant plan. When every AP
-        plan of a predicate has constant arguments, this last plan answers exactly the
-        reveals none of them is relevant to.
+        plan of a predicate has constant arguments, these plans, tried before the
+        shared update/reveal plans, skip exactly the reveals none of them matches.
         """
         plans = []
         for key, literal in self.revealed.items():
@@ -440,8 +440,8 @@ class _Rewrite:
             context = tests[0]
             for test in tests[1:]:
                 context = BinOp("&", context, test)
-            trigger = Trigger("+", "test", with_annots(event, Literal("ap")))
-            plans.append(Plan(trigger, context=context))
+            for call in _reveal_calls(event, needs, self.runtime):
+                plans.append(Plan(Trigger("+", "achieve", call), context=context))
         return plans
 
     def _forward(self, key: tuple, plans: list[GoalPlan]) -> bool:
@@ -541,7 +541,7 @@ class _Rewrite:
                 items.append(plan)
                 provenance.append(None)
             needs |= shape.needs
-        for plan in self._no_op_reveals():
+        for plan in self._no_op_reveals(needs):
             items.append(plan)
             provenance.append(None)
         for item in common_items(frozenset(needs), self.runtime):
@@ -560,6 +560,21 @@ class _Rewrite:
             elif isinstance(item, Directive) and item.included is not None:
                 result.extend(self._included(item.included.items))
         return result
+
+
+def _reveal_calls(literal: Literal, needs: set[str], runtime: str) -> list[Literal]:
+    """Trigger literals of the shared update/reveal plans, for reveals of ``literal``."""
+    lifetime, key, done = Var("T"), Var("K"), Var("D")
+    subject = literal if runtime == "portable" else with_annots(literal, Literal("ap", (lifetime,)))
+    calls = []
+    if "update" in needs:
+        args = (literal, lifetime) if runtime == "portable" else (subject,)
+        calls.append(Literal("update", args, (Literal("ap"),)))
+    if "reveal" in needs:
+        calls.append(Literal("reveal", (subject,), (Literal("ap"),)))
+    if "threaded" in needs:
+        calls.append(Literal("reveal", (subject, key, done, done), (Literal("ap"),)))
+    return calls
 
 
 def _general_test_plan(plan: Plan) -> bool:

@@ -95,6 +95,8 @@ class _Reveal:
     plan: int  # position of the plan among the goal's plans
     # earlier reveals that may be the same literal at run time: (key, their guard or None)
     repeats: tuple[tuple[Term, Term | None], ...] = ()
+    # another occurrence of a literal the plan reveals earlier: no call, only its one-by-one test
+    duplicate: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -276,7 +278,9 @@ class GoalBuilder:
         # the same literal after relevance bound the trigger: revealed once (relevant-plans,
         # end-of-context), decided at run time because keys differ only by entry variables
         same = [
-            BinOp("==", reveal.key, key) if guard is None else BinOp("&", guard, BinOp("==", reveal.key, key))
+            BinOp("==", reveal.key, key)
+            if guard is None
+            else BinOp("&", guard, BinOp("==", reveal.key, key))
             for key, guard in reveal.repeats
         ]
         condition = same[0]
@@ -308,14 +312,15 @@ class GoalBuilder:
         one_by_one = self.options.context == "one-by-one"
         formulas: list[BodyFormula] = []
         for position, reveal in enumerate(reveals):
-            if done is not None:
+            # a duplicate was revealed earlier in this plan: it keeps only its test
+            if not reveal.duplicate and done is not None:
                 after = Var(self.fresh.new("Revealed"))
                 formulas.append(self._call(reveal, (done, after)))
                 done = after
-            else:
+            elif not reveal.duplicate:
                 formulas.append(self._call(reveal))
             rest = reveals[position + 1 :]
-            if one_by_one and reveal.test is not None and rest:
+            if one_by_one and reveal.test is not None and any(not r.duplicate for r in rest):
                 inner = self._sequence(rest, post, done)
                 if done is None:
                     # the post is shared: only the reveals are skipped when the test fails
@@ -567,12 +572,18 @@ def _dedup_within(reveals: list[_Reveal], dynamic: bool = True) -> list[_Reveal]
     """Drop a reveal of a literal the same plan already revealed (end-of-context, relevant-plans).
 
     With ``dynamic``, keys that may be equal at run time are tested then (``repeats``).
+    A dropped occurrence stays as a ``duplicate``: one-by-one still tests its conjunct.
     """
     kept: list[_Reveal] = []
     for reveal in reveals:
-        if any(k.key == reveal.key for k in kept):
+        if any(k.key == reveal.key for k in kept if not k.duplicate):
+            kept.append(dataclasses.replace(reveal, duplicate=True))
             continue
-        repeats = tuple((k.key, None) for k in kept if dynamic and _may_equal(k.key, reveal.key))
+        repeats = tuple(
+            (k.key, None)
+            for k in kept
+            if dynamic and not k.duplicate and _may_equal(k.key, reveal.key)
+        )
         kept.append(dataclasses.replace(reveal, repeats=repeats))
     return kept
 
