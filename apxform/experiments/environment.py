@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from apxform.experiments.world import Position, World
 from apxform.interpreter.cycle import StopMAS
 from apxform.interpreter.environment import ActionDone, Clock, Environment, Percept
+from apxform.interpreter.mas import Message
 from apxform.syntax.ast import Literal, Number
 
 WORLD_ACTIONS = frozenset({"camera_switch", "drop_buoy"})
@@ -142,6 +143,10 @@ class SarEnvironment:
     def delivers(self, sender: str, receiver: str) -> bool:
         """The transport rule: does a message from ``sender`` reach ``receiver`` now?"""
         return self.world.can_deliver(sender, receiver, self.positions)
+
+    def transport(self, message: Message, mas: object) -> bool:
+        """:meth:`delivers` as an interpreter transport (``Mas(transport=env.transport)``)."""
+        return self.delivers(message.sender, message.receiver)
 
     def mission_time(self) -> float:
         """Milliseconds since the mission started."""

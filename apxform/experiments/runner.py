@@ -30,7 +30,6 @@ from apxform.experiments.scenarios import SCENARIOS, Row, Scenario
 from apxform.experiments.world import World, WorldConfig, WorldEvent, thesis_victims
 from apxform.interpreter.clock import VirtualClock
 from apxform.interpreter.environment import Environment
-from apxform.interpreter.mas import Message
 from apxform.interpreter.project import build_mas
 from apxform.mavlink.kinematics import Copter, Limits
 
@@ -121,7 +120,7 @@ def _mavlink_fleet(vehicles: dict[str, VehicleSpec]) -> Environment:
     return MavlinkEnvironment(connections)
 
 
-def build_environment(
+def environment_parts(
     scenario: Scenario,
     row: Row,
     run: int,
@@ -129,8 +128,8 @@ def build_environment(
     backend: str,
     setup: MissionSetup = DEFAULT_SETUP,
     world_config: WorldConfig | None = None,
-) -> SarEnvironment:
-    """The world and vehicles of one mission."""
+) -> tuple[Environment, World, dict[str, tuple[float, float]], MissionEnd]:
+    """The vehicles, world, homes and end rule of one mission (a :class:`SarEnvironment`'s)."""
     vehicles = _vehicle_specs(setup, seed, run)
     homes = {name: (x, y) for name, x, y in setup.homes}
     config = world_config or WorldConfig(
@@ -147,8 +146,22 @@ def build_environment(
         inner = _mavlink_fleet(vehicles)
     else:
         raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, not {backend!r}")
-    end = MissionEnd(scout="scout", limit_ms=scenario.mission_ms)
-    return SarEnvironment(inner, world, homes, end)
+    return inner, world, homes, MissionEnd(scout="scout", limit_ms=scenario.mission_ms)
+
+
+def build_environment(
+    scenario: Scenario,
+    row: Row,
+    run: int,
+    seed: int,
+    backend: str,
+    setup: MissionSetup = DEFAULT_SETUP,
+    world_config: WorldConfig | None = None,
+) -> SarEnvironment:
+    """The world and vehicles of one mission."""
+    return SarEnvironment(
+        *environment_parts(scenario, row, run, seed, backend, setup, world_config)
+    )
 
 
 def run_mission(
@@ -171,11 +184,8 @@ def run_mission(
         if keep_log:
             log.append(f"{env.mission_time() / 1000:7.2f} [{agent}] {text}")
 
-    def transport(message: Message, mas: object) -> bool:
-        return env.delivers(message.sender, message.receiver)
-
     specs = mission_agents(scenario, row, agents_directory)
-    mas = build_mas(specs, clock=VirtualClock(), env=env, transport=transport, output=output)
+    mas = build_mas(specs, clock=VirtualClock(), env=env, transport=env.transport, output=output)
     reason = mas.run()
     outcome = env.world.outcome()
     if reason == "stopMAS":

@@ -1,0 +1,90 @@
+"""The example agents: AP versions differ from the passive ones only by AP parts."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+from click.testing import CliRunner
+
+from apxform.cli import cli
+from apxform.experiments.agents import EXAMPLES_DIR, with_beliefs, with_lifetimes
+from apxform.syntax.ast import Directive, Literal, Plan, Program
+from apxform.syntax.parser import parse_file, parse_program
+from apxform.syntax.printer import print_program
+
+
+def _strip_ap_annotation(node: object) -> object:
+    """``node`` without ``ap``/``ap(T)`` annotations anywhere."""
+    if isinstance(node, tuple):
+        return tuple(_strip_ap_annotation(x) for x in node)
+    if not dataclasses.is_dataclass(node) or isinstance(node, type):
+        return node
+    changes = {
+        f.name: _strip_ap_annotation(getattr(node, f.name))
+        for f in dataclasses.fields(node)
+        if f.name not in ("span", "included", "source")
+    }
+    if isinstance(node, Literal):
+        changes["annots"] = tuple(
+            a for a in changes["annots"] if not (isinstance(a, Literal) and a.functor == "ap")
+        )
+    return dataclasses.replace(node, **changes)
+
+
+def _is_ap_part(item: object, helpers: set[str]) -> bool:
+    if isinstance(item, Directive) and item.name == "apply_ap":
+        return True
+    if not isinstance(item, Plan):
+        return False
+    trigger = item.trigger
+    literal = trigger.literal
+    is_reveal = trigger.type == "test" and any(
+        isinstance(a, Literal) and a.functor == "ap" for a in literal.annots
+    )
+    return is_reveal or (trigger.type == "achieve" and literal.functor in helpers)
+
+
+def passive_part(program: Program, helpers: set[str]) -> tuple[object, ...]:
+    """What is left of an AP agent without its AP plans, their helpers, annotations and
+    ``{ apply_ap }``."""
+    kept = tuple(i for i in program.items if not _is_ap_part(i, helpers))
+    return _strip_ap_annotation(kept)  # type: ignore[return-value]
+
+
+@pytest.mark.parametrize(
+    ("passive", "active", "helpers"),
+    [
+        ("scout.asl", "scout_ap.asl", {"back_to_path"}),
+        ("rescuer.asl", "rescuer_ap_victim.asl", set()),
+        ("rescuer.asl", "rescuer_ap_range.asl", set()),
+        ("rescuer.asl", "rescuer_ap.asl", set()),
+    ],
+)
+def test_ap_agent_differs_only_by_annotations_ap_plans_and_apply_ap(
+    passive: str, active: str, helpers: set[str]
+) -> None:
+    plain = parse_file(EXAMPLES_DIR / passive)
+    ap = parse_file(EXAMPLES_DIR / active)
+    assert passive_part(ap, helpers) == _strip_ap_annotation(plain.items)
+    assert len(ap.items) > len(plain.items)
+
+
+def test_with_lifetimes_changes_only_the_named_beliefs() -> None:
+    program = parse_file(EXAMPLES_DIR / "rescuer_ap.asl")
+    text = print_program(with_lifetimes(program, {"range": 10000}))
+    assert "range[ap(10000)]" in text
+    assert "victim_position(N, _, _)[ap(5000)]" in text
+
+
+def test_with_beliefs_replaces_same_name_and_arity_only() -> None:
+    program = parse_program("area(1, 2). area(3). !go.")
+    text = print_program(with_beliefs(program, "area(5, 6). extra."))
+    assert text.split() == ["extra.", "area(5,", "6).", "area(3).", "!go."]
+
+
+def test_apxform_run_flies_the_scenario_1_project() -> None:
+    result = CliRunner().invoke(cli, ["run", str(EXAMPLES_DIR / "scenario1.mas2j")])
+    assert result.exit_code == 0, result.output
+    assert "[scout] search finished, going home" in result.output
+    assert "[rescuer1] I am rescuing" in result.output
