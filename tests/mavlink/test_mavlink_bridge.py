@@ -10,7 +10,7 @@ import time
 from collections.abc import Callable
 
 import pytest
-from conftest import Driver, VirtualClock, atom, num, string
+from mavlink_driver import Driver, VirtualClock, atom, num, string
 from pymavlink.dialects.v20 import ardupilotmega as mavlink
 
 from apxform.mavlink.bridge import (
