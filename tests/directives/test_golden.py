@@ -62,4 +62,6 @@ def test_golden_cases_cover_the_issue_list() -> None:
         "labelled_plans",
         "belief_trigger",
         "apply_ap_mid_file",
+        "sar_scout",
+        "sar_rescuer",
     } <= names

@@ -1,0 +1,103 @@
+// A rescuer of the search-and-rescue mission (thesis section 5.2). Told where
+// a victim is, the rescuers negotiate: each announces its distance to the
+// victim a few times and the nearest takes the rescue. The winner flies there,
+// drops its buoy, flies home, lands to reload, and is available again.
+// With active perception (scenario 3): before dropping the buoy it makes sure
+// it saw the victim there in the last 5 s (else it looks with its camera, and
+// a victim not found is reported drowned), and before sending it makes sure it
+// was in radio range in the last 5 s (else it flies to the communication spot).
+
+{ include("flight.asl") }
+
+flight_altitude(2).
+comm_spot(0, 6).     // from here the radio reaches most of the water
+announcements(5).    // how many times an offer is sent, 200 ms apart
+
+// A victim nobody is taking care of yet.
+open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not drowned(N).
+
+!init.
+!work.
+
++!init : local_pos(X, Y, _) <-
+    +home(X, Y);
+    .time(H, M, S, MS);
+    +range[lu(H, M, S, MS)].
++!init <- .wait(100); !init.
+
+// What the scout tells, and what my own camera shows.
++victim_in_need(N, X, Y)[lu(H, M, S, MS)] <- +victim_position(N, X, Y)[lu(H, M, S, MS)].
+
++victim(N, X, Y) <-
+    .time(H, M, S, MS);
+    .abolish(victim_position(N, _, _));
+    +victim_position(N, X, Y)[lu(H, M, S, MS)].
+
+// One victim at a time; between victims, wait at home.
++!work : home(_, _) & open_victim(N) <- !negotiate(N); !work.
++!work : home(_, _) & airborne <- !return_home; !work.
++!work <- .wait(300); !work.
+
++!negotiate(N) : victim_position(N, X, Y) & local_pos(PX, PY, _) & announcements(K) <-
+    .my_name(Me);
+    Offer = math.sqrt((X - PX) * (X - PX) + (Y - PY) * (Y - PY));
+    +offer(N, Me, Offer);
+    !announce(N, Me, Offer, K);
+    .findall([O, A], offer(N, A, O), Offers);
+    .min(Offers, [_, Winner]);
+    !decide(N, Winner).
+
++!announce(_, _, _, 0).
++!announce(N, Me, Offer, K) <-
+    !broadcast(tell, offer(N, Me, Offer));
+    .wait(200);
+    !announce(N, Me, Offer, K - 1).
+
++!decide(N, _) : taken(N).
++!decide(N, Winner) : .my_name(Winner) <-
+    .print("I am rescuing ", N);
+    +taken(N);
+    !broadcast(tell, taken(N));
+    !rescue(N).
++!decide(_, _).
+
++!rescue(N) : victim_position(N, X, Y) & flight_altitude(Z) <-
+    !take_off(Z);
+    !go(X, Y, Z);
+    !drop_buoy(N).
+
++!drop_buoy(N) : victim_position(N, _, _)[ap(5000)] <-
+    drop_buoy;
+    .print("dropped a buoy for ", N);
+    !broadcast(tell, rescued(N));
+    !return_home.
++!drop_buoy(N) <-
+    .print("victim ", N, " not found");
+    +drowned(N);
+    !broadcast(tell, drowned(N)).
+
++!return_home : home(X, Y) & flight_altitude(Z) <-
+    !go(X, Y, Z);
+    !land_here;
+    .print("landed, reloading");
+    .wait(1000).
+
++!broadcast(Force, Message) : range[ap(5000)] <- .broadcast(Force, Message).
++!broadcast(_, Message) <- .print("not in range, not sent: ", Message).
+
+// Revealing a victim's position: look with the camera for a moment.
++?victim_position(N, _, _)[ap] <-
+    .print("looking for ", N);
+    camera_switch(true);
+    .wait(100);
+    camera_switch(false).
+
+// Revealing range: fly to the communication spot and note the time.
++?range[ap] : comm_spot(X, Y) & flight_altitude(Z) <-
+    .print("flying to the communication spot");
+    !take_off(Z);
+    !go(X, Y, Z);
+    .time(H, M, S, MS);
+    +range[lu(H, M, S, MS)].
+
+{ apply_ap }
