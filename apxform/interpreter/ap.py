@@ -15,10 +15,9 @@ order, ``θi`` the unifier of ``pi``'s trigger with ``e``):
 
 Choices where the contract is silent (docs/equivalence.md lists them):
 
-- an AP literal whose predicate has no ``+?b`` plan at all is a regular belief
-  (no freshness check, no removal), as the rewrite's warning says; when the
-  predicate has AP plans but none is relevant to this instance, the freshness
-  check still runs (outdated copies go) and the reveal is a no-op;
+- an AP literal no ``+?b[ap]`` plan is relevant to (its predicate has none, or
+  none matches this instance) acts as a regular belief: no freshness check, no
+  removal, no reveal;
 - an AP plan that is relevant but not applicable fails the reveal (Jason's
   ``?b`` fails the same way), and so the deliberating goal;
 - with ``context = one-by-one`` the early test runs after every AP literal's
@@ -192,6 +191,11 @@ class DirectSelection(OptionSelection):
     ) -> Generator[SubGoal, SubGoalResult, NoOption | None]:
         """One AP literal's turn: reveal it if missing. A NoOption when the reveal failed."""
         target = apply(literal.literal, theta)
+        request = agent.export(target, dict(theta))
+        request = request.with_annots(add_annot(request.annots, _AP), request.atail)
+        ap_plans = relevant_ap_plans(agent, request)
+        if not ap_plans:
+            return None  # no AP plan is relevant: a regular belief, revealing is a no-op
         if self.options.expiry == "time":
             if check_freshness(agent, target, literal.lifetime):
                 return None
@@ -200,11 +204,6 @@ class DirectSelection(OptionSelection):
             if key in seen:
                 return None
             seen.add(key)
-        request = agent.export(target, dict(theta))
-        request = request.with_annots(add_annot(request.annots, _AP), request.atail)
-        ap_plans = relevant_ap_plans(agent, request)
-        if not ap_plans:
-            return None  # no AP plan is relevant to this instance: revealing is a no-op
         if not any(OptionSelection.applicable(agent, p, dict(t), event.intention) for p, t in ap_plans):
             agent.record("failure", f"{format_term(request)} error(no_applicable)")
             return NoOption(AP_FAILED)

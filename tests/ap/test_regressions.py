@@ -129,3 +129,23 @@ def test_percepts_due_at_a_clock_jump_are_perceived_at_that_instant() -> None:
     )
     events = observed(run_direct(case, Options.preset(1)), "a")
     assert (500, "print", "alarm on") in events
+
+
+@pytest.mark.parametrize("runtime", RUNTIMES)
+def test_one_by_one_tests_every_occurrence_of_a_literal_revealed_once(runtime: str) -> None:
+    """``not v(2) & v(2) & z``: ``v(2)`` is revealed once, but its second conjunct is still
+    tested before ``z`` is revealed (found on combinations 12 and 14)."""
+    case = Case(
+        "!g.\n"
+        '+!g : not v(2)[ap(500)] & v(2)[ap(500)] & z[ap] <- .print("p1").\n'
+        '-!g <- .print("g failed").\n'
+        "+?v(X)[ap] <- sense(v); .wait(40).\n"
+        '+?z[ap] <- .print("z seen"); +z.\n',
+        None,
+        (),
+        (),
+    )
+    for expiry in ("relevant-plans", "end-of-context"):
+        options = Options("beliefs", "individual", "one-by-one", expiry, "natural")
+        assert reveals(case, options) == ["v(2)"]
+        assert_same_behaviour(case, options, runtime)
