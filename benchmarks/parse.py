@@ -173,7 +173,6 @@ def main() -> None:
     t_parse = _best(lambda: parse_program(full), args.repeat)
     items = parse_program(full).items
     t_print = _best(lambda: "\n".join(print_item(item) for item in items), args.repeat)
-    del items
     memory = _ast_memory(full)
     command = _command_time(small, max(args.repeat, 5))
 

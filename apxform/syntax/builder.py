@@ -9,6 +9,9 @@ here (:meth:`Builder.expr`).
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
+from dataclasses import fields
+from sys import intern
 
 from apxform.syntax.ast import (
     Belief,
@@ -34,7 +37,32 @@ from apxform.syntax.ast import (
     While,
 )
 
-__all__ = ["BuildError", "Builder"]
+__all__ = ["BuildError", "Builder", "make_span"]
+
+
+def _span_maker() -> Callable[[str, int, int, int, int, int, int], Span]:
+    """A ``Span`` constructor that skips the frozen-dataclass ``__init__`` (twice as fast;
+    a parse makes one span per node)."""
+    new = object.__new__
+    set_file, set_start, set_end, set_line, set_column, set_end_line, set_end_column = (
+        Span.__dict__[f.name].__set__ for f in fields(Span))
+
+    def make(file: str, start: int, end: int, line: int, column: int, end_line: int,
+             end_column: int) -> Span:
+        span = new(Span)
+        set_file(span, file)
+        set_start(span, start)
+        set_end(span, end)
+        set_line(span, line)
+        set_column(span, column)
+        set_end_line(span, end_line)
+        set_end_column(span, end_column)
+        return span
+
+    return make
+
+
+make_span = _span_maker()
 
 _TRIGGER_TYPES = {"!": "achieve", "?": "test"}
 _ESCAPE = re.compile(r"\\(.)")
@@ -113,10 +141,11 @@ class _Forks(list):
 
 
 def _atom_text(tok: tuple) -> tuple[str, bool]:
+    # names repeat a lot in a program: one string object per distinct name
     text = tok[1]
     if text[:1] == "'":
-        return text[1:-1], True
-    return text, False
+        return intern(text[1:-1]), True
+    return intern(text), False
 
 
 def _as_branch(x: object) -> Body:
@@ -147,7 +176,7 @@ class Builder:
         else:
             s = last.span  # type: ignore[attr-defined]
             end, end_line, end_column = s.end, s.end_line, s.end_column
-        return Span(self.file, start, end, line, column, end_line, end_column)
+        return make_span(self.file, start, end, line, column, end_line, end_column)
 
     # ------------------------------------------------------------ program
 
@@ -471,9 +500,9 @@ class Builder:
     def var(self, c: list) -> Var:
         tok = c[0]
         if len(c) == 1:
-            return Var(tok[1], span=self.span(tok, tok))
+            return Var(intern(tok[1]), span=self.span(tok, tok))
         annots = c[1]
-        return Var(tok[1], annots.items, annots.tail, span=self.span(tok, annots))
+        return Var(intern(tok[1]), annots.items, annots.tail, span=self.span(tok, annots))
 
     def list(self, c: list) -> ListTerm:
         if len(c) == 2:

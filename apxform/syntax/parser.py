@@ -56,10 +56,11 @@ class _Parser:
         self.tables = tables
         self.builder = Builder()
         punctuation = sorted(tables.punctuation, key=len, reverse=True)
-        groups = [f"(?P<ws>{_SKIP})"]
-        groups += [f"(?P<{name}>{tables.patterns[name]})" for name in _SCANNED]
+        groups = [f"(?P<{name}>{tables.patterns[name]})" for name in _SCANNED]
         groups.append("(?P<P>" + "|".join(re.escape(p) for p in punctuation) + ")")
-        self.scan = re.compile("|".join(groups)).match
+        # one match per token: the whitespace and comments before it, then the token
+        self.scan = re.compile(f"(?:{_SKIP})*+(?:" + "|".join(groups) + ")").match
+        self.skip = re.compile(f"(?:{_SKIP})*+").match
         self.rules: list[tuple[Callable[[list], object] | None, int, str]] = [
             (getattr(self.builder, name) if name else None, size, origin)
             for name, size, origin in tables.rules
@@ -85,20 +86,18 @@ class _Parser:
         line_start = 0
         while True:
             row = actions[states[-1]]
-            if pos < n:
-                m = scan(text, pos)
-                if m is None:
-                    raise _ScanError(pos, states, values)
+            m = scan(text, pos)
+            if m is not None:
                 kind = m.lastgroup
                 end = m.end()
-                if kind == "ws":
-                    newlines = text.count("\n", pos, end)
+                value = m.group(kind)
+                begin = end - len(value)
+                if begin != pos:
+                    newlines = text.count("\n", pos, begin)
                     if newlines:
                         line += newlines
-                        line_start = text.rfind("\n", pos, end) + 1
-                    pos = end
-                    continue
-                value = m.group()
+                        line_start = text.rfind("\n", pos, begin) + 1
+                    pos = begin
                 if kind == "P":
                     kind = punctuation[value]
                     if kind not in row:
@@ -115,6 +114,13 @@ class _Parser:
                 token = (kind, value, pos, line, pos - line_start + 1)
                 pos = end
             else:
+                rest = self.skip(text, pos).end()
+                if rest < n:
+                    newlines = text.count("\n", pos, rest)
+                    if newlines:
+                        line += newlines
+                        line_start = text.rfind("\n", pos, rest) + 1
+                    raise _ScanError(rest, states, values)
                 kind = "$END"
                 token = (kind, "", n, line, n - line_start + 1)
             while True:

@@ -9,16 +9,15 @@ grammar analysis nor, usually, importing lark at all.
 from __future__ import annotations
 
 import hashlib
+import marshal
 import os
-import pickle
 import sys
-import tempfile
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 from pathlib import Path
 
 __all__ = ["Tables", "grammar_text", "load_tables"]
 
-_FORMAT = 2
+_FORMAT = 3
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,28 +43,25 @@ class Tables:
 
 def grammar_text() -> str:
     """The grammar: from the installed package, else from the source tree (editable install)."""
-    try:
-        from importlib.resources import files
+    package = Path(__file__).resolve().parents[1]
+    for candidate in (package / "grammars" / "agentspeak.lark",
+                      package.parent / "grammars" / "agentspeak.lark"):
+        if candidate.is_file():
+            return candidate.read_text(encoding="utf-8")
+    from importlib.resources import files  # e.g. a zipped install
 
-        return (files("apxform") / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
-    except (FileNotFoundError, ModuleNotFoundError, NotADirectoryError):
-        root = Path(__file__).resolve().parents[2]
-        return (root / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
+    return (files("apxform") / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
 
 
-def _cache_file(key: str) -> Path | None:
+def _cache_file(key: str) -> Path:
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "apxform" / f"agentspeak-tables-{key}.pickle"
+    return Path(base) / "apxform" / f"agentspeak-tables-{key}.marshal"
 
 
 def _key(grammar: str) -> str:
-    try:
-        from importlib.metadata import version
-
-        lark_version = version("lark")
-    except Exception:  # noqa: BLE001 - any failure only means a different cache key
-        lark_version = "?"
-    text = f"{_FORMAT}\n{lark_version}\n{sys.version_info[:2]}\n{grammar}"
+    # the tables depend only on the grammar (any lark computes the same LALR(1) tables);
+    # marshal's format depends on the Python version
+    text = f"{_FORMAT}\n{sys.version_info[:2]}\n{grammar}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 
@@ -125,22 +121,19 @@ def load_tables() -> Tables:
     """The tables for the current grammar: from the cache, else built with lark (and cached)."""
     grammar = grammar_text()
     path = _cache_file(_key(grammar))
-    if path is not None and path.is_file():
-        try:
-            with path.open("rb") as handle:
-                tables = pickle.load(handle)
-            if isinstance(tables, Tables):
-                return tables
-        except Exception:  # noqa: BLE001 - a broken cache is rebuilt below
-            tables = None
+    try:
+        return Tables(*marshal.loads(path.read_bytes()))
+    except (OSError, ValueError, EOFError, TypeError):
+        pass  # no cache yet, or a broken one: build below
     tables = _build(grammar)
-    if path is not None:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-            with os.fdopen(fd, "wb") as handle:
-                pickle.dump(tables, handle, protocol=pickle.HIGHEST_PROTOCOL)
-            os.replace(tmp, path)
-        except OSError:
-            pass  # read-only home: build the tables every time
+    try:
+        import tempfile
+
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(marshal.dumps(astuple(tables)))
+        os.replace(tmp, path)
+    except OSError:
+        pass  # read-only home: build the tables every time
     return tables
