@@ -140,7 +140,9 @@ def test_portable_runtime_flag(agent: Path) -> None:
 
 
 def test_mas2j_project_takes_the_approach_of_its_directive(tmp_path: Path) -> None:
-    (tmp_path / "scout.asl").write_text(AGENT)
+    (tmp_path / "scout.asl").write_text('{ include("lib/common.asl") }\n' + AGENT)
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib" / "common.asl").write_text("+!other <- .print(lib).\n")
     (tmp_path / "boss.asl").write_text("!start.\n+!start <- .send(scout, achieve, g).\n")
     (tmp_path / "p.mas2j").write_text(
         "MAS p {\n  agents: scout; boss;\n"
@@ -149,10 +151,13 @@ def test_mas2j_project_takes_the_approach_of_its_directive(tmp_path: Path) -> No
     build = tmp_path / "build"
     result = invoke("--mas2j", str(tmp_path / "p.mas2j"), "--out-dir", str(build))
     assert result.exit_code == 0, result.stderr
-    assert (build / "scout.asl").read_text().startswith("!g[ap, l_1].")
+    assert "!g[ap, l_1]." in (build / "scout.asl").read_text()
+    # included files are copied where the rewritten agents look for them
+    assert (build / "lib" / "common.asl").read_text() == "+!other <- .print(lib).\n"
     assert (build / "boss.asl").read_text() == "!start.\n+!start <- .send(scout, achieve, g).\n"
     # the rewritten project runs on stock Jason: the Java directive is gone
-    assert "apply_ap" not in (build / "p.mas2j").read_text()
+    project = (build / "p.mas2j").read_text()
+    assert "apply_ap" not in project and "directives" not in project
 
 
 def test_help_shows_examples() -> None:

@@ -40,7 +40,11 @@ CHOICES = {
     "order": ("natural", "lifetime"),
 }
 _MAS2J_DIRECTIVE = re.compile(r"active_perception\.Directive(\d+)$")
-_APPLY_AP_ENTRY = re.compile(r"\bapply_ap\s*=\s*[\w.$]+\s*;\s*")
+_APPLY_AP_ENTRY = re.compile(r"[ \t]*\bapply_ap\s*=\s*[\w.$]+\s*;[ \t]*\n?")
+_EMPTY_DIRECTIVES = re.compile(
+    r"[ \t]*\bdirectives\s*:\s*(?=\}|\b(?:infrastructure|environment|executionControl|agents"
+    r"|classpath|aslSourcePath|sourcepath)\b)"
+)
 
 
 class UsageProblem(Exception):
@@ -169,6 +173,8 @@ def run(request: Request) -> int:
         outputs = [
             _rewrite_one(job, options, r.runtime, r.include_paths, sources, r.quiet) for job in jobs
         ]
+        if r.mas2j is not None and r.out_dir is not None:
+            outputs.extend(_included_copies(r.mas2j, r.out_dir, jobs, sources))
         outputs.extend(extra_outputs)
     except DiagnosticError as exc:
         _report(exc.diagnostics, sources)
@@ -306,11 +312,28 @@ def _mas2j_jobs(mas2j: str, out_dir: str | None, in_place: bool, sources: dict[s
             jobs.append(Job(source, source))
     extra: list[Output] = []
     if out_dir is not None:
-        project_text = _APPLY_AP_ENTRY.sub("", text)
+        project_text = _EMPTY_DIRECTIVES.sub("", _APPLY_AP_ENTRY.sub("", text))
         extra.append(
             Output(Job(mas2j, os.path.join(out_dir, os.path.basename(mas2j))), project_text)
         )
     return jobs, options, extra
+
+
+def _included_copies(
+    mas2j: str, out_dir: str, jobs: list[Job], sources: dict[str, str]
+) -> list[Output]:
+    """The files the agents include, unchanged, where the rewritten agents find them."""
+    base = Path(mas2j).parent
+    rewritten = {os.path.normpath(job.source) for job in jobs}
+    copies = []
+    for file, text in sorted(sources.items()):
+        if file == mas2j or os.path.normpath(file) in rewritten or file == "<stdin>":
+            continue
+        relative = os.path.relpath(file, base)
+        if relative.startswith(".."):
+            continue
+        copies.append(Output(Job(file, os.path.join(out_dir, relative)), text))
+    return copies
 
 
 def _agent_source(base: Path, search: list[str], source: str) -> str:
