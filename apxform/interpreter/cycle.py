@@ -525,7 +525,8 @@ class Agent:
             intn = Intention()
             event.intention = intn
             event.resume = "external"
-        sub = Event(request.op, request.type, request.literal, intn)
+        # as a body's ``?b[ap]`` would: exported, with ``source(self)``
+        sub = Event(request.op, request.type, self.prepare(request.literal, {}), intn)
         sub.resume = (event, gen)
         self.add_event(sub)
         intn.wait = "deliberation"
