@@ -567,7 +567,10 @@ class Agent:
 
     def add_intended_means(self, event: Event, option: Option) -> None:
         """Rules ExtEv/IntEv: a new intention, or push on the event's intention (with TRO)."""
-        im = self._new_im(event, option)
+        if self.trace is None and event.op == "+" and event.target is None:
+            im = IntendedMeans(option.plan, option.unif, "+", event.type, event.literal)
+        else:
+            im = self._new_im(event, option)
         intn = event.intention
         if intn is None:
             intn = Intention()

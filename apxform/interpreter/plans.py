@@ -136,10 +136,9 @@ class PlanLibrary:
 
     def candidates(self, op: str, type_: str, lit: Term) -> list[Plan]:
         """Plans whose trigger may unify with the event, in library order."""
-        key = trigger_key(op, type_, lit)
-        if key is None:
+        if type(lit) is not Struct:
             return [p for p in self.plans if p.op == op and p.type == type_]
-        specific = self._index.get(key)
+        specific = self._index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args)))
         var_plans = self._var_plans.get((op, type_))
         if not var_plans:
             return specific or _EMPTY
