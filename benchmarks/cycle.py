@@ -71,13 +71,14 @@ def run_agentspeak(src: str) -> float | None:
 
 def peak_rss_kb(n: int) -> int:
     """Peak resident memory (KiB) of a subprocess running program (a) with ``n`` iterations."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     code = (
         "import resource, sys\n"
-        "sys.path.insert(0, %r)\n"
+        f"sys.path.insert(0, {root!r})\n"
         "from benchmarks.cycle import PROGRAMS, run_apxform\n"
-        "run_apxform(PROGRAMS['a'].replace('{L}', str(%d)))\n"
+        f"run_apxform(PROGRAMS['a'].replace('{{L}}', str({n})))\n"
         "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
-    ) % (os.path.dirname(os.path.dirname(os.path.abspath(__file__))), n)
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return int(out.stdout.strip().splitlines()[-1])
 

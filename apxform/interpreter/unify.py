@@ -161,9 +161,10 @@ def unify(t1: Term, t2: Term, b: Bindings, trail: list[Var]) -> bool:
                 or t1.ns != t2.ns
             ):
                 return False
-            if t1.annots or t1.atail is not None:
-                if not unify_annots(t1.annots, t1.atail, t2.annots, b, trail):
-                    return False
+            if (t1.annots or t1.atail is not None) and not unify_annots(
+                t1.annots, t1.atail, t2.annots, b, trail
+            ):
+                return False
             args1, args2 = t1.args, t2.args
             n = len(args1)
             if n == 0:

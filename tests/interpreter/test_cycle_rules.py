@@ -245,7 +245,7 @@ def test_update_percepts_replace_other_arguments_and_refresh_stamps() -> None:
     env.add_percept("ag", Percept(Literal("pos", (Number(1),), (Literal("lu", (Number(1),)),))), at=EPOCH_MS + 10)
     env.add_percept("ag", Percept(Literal("pos", (Number(1),), (Literal("lu", (Number(2),)),))), at=EPOCH_MS + 20)
     env.add_percept("ag", Percept(Literal("pos", (Number(2),))), at=EPOCH_MS + 30)
-    lines, mas = run("""
+    lines, _ = run("""
         !m.
         +!m <- .wait(15); ?pos(1)[lu(A)]; .print(A);
                .wait(10); .findall(S, pos(1)[lu(S)], L); .print(L);
