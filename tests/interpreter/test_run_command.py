@@ -61,3 +61,18 @@ def test_mas2j_copies_and_options(tmp_path: pathlib.Path) -> None:
     result = CliRunner().invoke(run, [proj])
     assert result.exit_code == 0
     assert sorted(result.output.splitlines()) == ["[w1] w1 7", "[w2] w2 7"]
+
+
+def test_mas2j_environment_names_a_python_class(tmp_path: pathlib.Path) -> None:
+    write(tmp_path, "a.asl", "!g.\n+!g <- move(north); .print(moved); .stopMAS.\n")
+    proj = write(tmp_path, "p.mas2j", "MAS p {\n environment: apxform.interpreter.logging_env.LoggingEnvironment\n"
+                                      " agents: a a.asl;\n}\n")
+    result = CliRunner().invoke(run, [proj])
+    assert result.exit_code == 0
+    assert result.output == "[a] moved\n"
+
+
+def test_without_environment_actions_fail(tmp_path: pathlib.Path) -> None:
+    src = write(tmp_path, "a.asl", "!g.\n+!g <- move(north); .print(never).\n-!g[error(E)] <- .print(E).\n")
+    result = CliRunner().invoke(run, [src])
+    assert result.output == "[a] action_failed\n"
