@@ -135,8 +135,9 @@ class DelAddBelief(Step):
         if type(lit) is not Struct:
             self.fail(ag, intn, im, "belief_revision_failed", f"cannot add {format_term(lit)}")
             return
-        removed = ag.bb.remove_first(lit.key, tuple(a for a in lit.annots if _ground_annot(a)))
-        if removed is not None:
+        annots = lit.annots if lit.ground else tuple(a for a in lit.annots if _ground_annot(a))
+        removed = ag.bb.remove_first(lit.key, annots)
+        if removed is not None and (ag.event_waits or ag.pl.has_candidates("-", "belief", removed)):
             ag.update_events(Event("-", "belief", removed, None))
         if ag.bb.add(lit) is None:
             return
