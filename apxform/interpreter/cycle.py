@@ -606,12 +606,16 @@ class Agent:
 
     def no_option(self, event: Event, selection: NoOption) -> None:
         """Rule Rel2/Appl2: goal events fail, internal belief events go on, others are dropped."""
-        if event.op == "+" and event.type in ("achieve", "test") and event.op != "^":
-            msg = f"found a goal for which there is no {selection.reason[3:]} plan: " + format_event(
-                event.op, event.type, event.literal)
+        if event.op == "+" and event.type in ("achieve", "test"):
+            msg = f"found a goal for which there is no {selection.reason.removeprefix('no_')} plan: " \
+                + format_event(event.op, event.type, event.literal)
             self.fail(event.intention, selection.reason, msg, selection.annots, event=event)
         elif event.intention is not None:
-            if event.resume is not None and event.resume != "external":
+            if event.resume == "external":
+                # the intention was made only to deliberate about an external event
+                self.drop_intention(event.intention)
+                return
+            if event.resume is not None:
                 return
             self.resume(event.intention)
 

@@ -276,3 +276,29 @@ def test_errors_in_contexts_and_bodies_fail_instead_of_crashing() -> None:
         -!h[error(E)] <- .print(E).
     """)
     assert lines == ["second_plan", "internal_action"]
+
+
+class RevealThenNothing(OptionSelection):
+    """Deliberates about every belief event with a reveal, then finds no plan."""
+
+    def select(self, agent: Agent, event: Event) -> object:
+        if event.type == "belief":
+            return self._deliberate()
+        return super().select(agent, event)
+
+    def _deliberate(self) -> Generator[SubGoal, SubGoalResult, NoOption]:
+        yield SubGoal(Struct("b", annots=(Struct("ap"),)))
+        return NoOption("no_applicable")
+
+
+def test_external_event_deliberation_without_option_leaves_nothing_behind() -> None:
+    lines: list[str] = []
+    mas = Mas(output=lambda a, t: lines.append(t), selection_factory=RevealThenNothing)
+    ag = mas.add_agent("ag", parse_program("""
+        c.
+        +?b[ap] <- .print(revealing).
+        +c <- .print(never).
+    """))
+    assert mas.run(max_cycles=1000) == "quiescent"
+    assert lines == ["revealing"]
+    assert not ag.intentions and not ag.events
