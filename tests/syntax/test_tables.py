@@ -1,0 +1,37 @@
+"""The LALR tables: built from the grammar by lark, cached, loaded without lark."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from apxform.syntax import tables
+
+
+def test_grammar_is_found_and_is_the_repository_file() -> None:
+    repo = Path(__file__).resolve().parents[2] / "grammars" / "agentspeak.lark"
+    assert tables.grammar_text() == repo.read_text(encoding="utf-8")
+
+
+def test_tables_are_cached_and_reloaded_equal(tmp_path: Path, monkeypatch: object) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))  # type: ignore[attr-defined]
+    built = tables.load_tables()
+    (cached,) = (tmp_path / "apxform").glob("agentspeak-tables-*.marshal")
+    assert tables.load_tables() == built
+    cached.write_bytes(b"garbage")
+    rebuilt = tables.load_tables()  # a broken cache is rebuilt (lark may number states anew)
+    assert rebuilt.rules == built.rules and rebuilt.punctuation == built.punctuation
+    assert len(rebuilt.actions) == len(built.actions)
+
+
+def test_a_warm_start_does_not_import_lark(tmp_path: Path) -> None:
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    code = ("import sys; from apxform.syntax.parser import parse_program; "
+            "parse_program('b.'); print('lark' in sys.modules)")
+    first = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                           check=True)
+    second = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                            check=True)
+    assert (first.stdout.strip(), second.stdout.strip()) == ("True", "False")
