@@ -11,7 +11,7 @@ import pytest
 
 from apxform.directives import Options
 
-from .harness import observed, run_direct
+from .harness import observed, run_direct, run_plain
 from .strategies import Case, Change
 from .test_equivalence import RUNTIMES, assert_same_behaviour
 
@@ -149,3 +149,31 @@ def test_one_by_one_tests_every_occurrence_of_a_literal_revealed_once(runtime: s
         options = Options("beliefs", "individual", "one-by-one", expiry, "natural")
         assert reveals(case, options) == ["v(2)"]
         assert_same_behaviour(case, options, runtime)
+
+
+def test_known_difference_an_outdated_copy_beside_a_fresh_one() -> None:
+    """KNOWN DIFFERENCE (docs/equivalence.md): ``u(1)`` is outdated, ``u(2)`` fresh.
+
+    The direct semantics removes every outdated copy a freshness check finds (as
+    the original Java ``isUpdated``), so ``u(V)[ap(500)] & r(V)`` cannot use the
+    stale ``u(1)``. Both runtimes keep it: ``active_perception.isUpdated`` stops at
+    the first fresh copy, the portable ``ap_updated`` rule never removes when a
+    copy is fresh. When either is fixed, its assertion below flips to ``direct``.
+    """
+    case = Case(
+        "!s.\nr(1).\n"
+        "+!s <- +u(1)[lu(0)]; T = system.time; +u(2)[lu(T)]; !g.\n"
+        '+!g : u(V)[ap(500)] & r(V) <- .print("stale copy used ", V).\n'
+        '+!g <- .print("no fresh u with r").\n'
+        '+?u(X)[ap] <- .print("look").\n',
+        None,
+        (),
+        (),
+    )
+    for approach in (2, 3, 5):
+        options = Options.preset(approach)
+        direct = [e for e in observed(run_direct(case, options), "a") if e[1] == "print"]
+        assert direct == [(0, "print", "no fresh u with r")]
+        for runtime in RUNTIMES:
+            plain = [e for e in observed(run_plain(case, options, runtime), "a") if e[1] == "print"]
+            assert plain == [(0, "print", "stale copy used 1")], runtime
