@@ -213,6 +213,15 @@ class _Rewrite:
                     owner[id(original)] = key
                     groups.add(_group_key(original))
         self._refuse_outside(owner, groups, errors)
+        self._refuse_included(owner, errors)
+        self.catch_all = catch_all = self._variable_goal_plans(shapes, errors)
+        if catch_all:
+            # a +!G plan after a goal's plans would take the goal's bare events (they
+            # carry no ap/rp to keep it out): the bare entry goes first in the group
+            for shape in shapes.values():
+                if shape.tail:
+                    shape.plans[:0] = [(plan, None) for plan in shape.tail]
+                    shape.tail = []
         if errors:
             raise DiagnosticError(errors)
         items, provenance = self._emit(kept, shapes, owner, entry)
@@ -320,7 +329,7 @@ class _Rewrite:
         marked: set[tuple] = set()
         plans_of: dict[tuple, list[Plan]] = {}
         literals: dict[int, list[APLiteral]] = {}
-        for plan in _all_items(scope.items):
+        for plan in _all_items(scope.items, includes=False):
             if not isinstance(plan, Plan):
                 continue
             try:
@@ -479,6 +488,58 @@ class _Rewrite:
                 found.add(goal_key(item.literal))
         return found
 
+    def _variable_goal_plans(
+        self, shapes: dict[tuple, GoalShape], errors: list[Diagnostic]
+    ) -> bool:
+        """Whether the program has ``+!G`` plans; refuse one among an AP goal's plans.
+
+        Such a plan is relevant to every goal, so it has a place in each goal's
+        plan order; the rewrite keeps plans before and after a goal's plans in
+        place, but cannot keep one between them.
+        """
+        variable = [
+            (self.index[id(p)], p)
+            for p in self.all_plans
+            if p.trigger.op == "+"
+            and p.trigger.type == "achieve"
+            and isinstance(p.trigger.literal, Var)
+        ]
+        for key, shape in shapes.items():
+            indices = [origin for _, origin in shape.plans if origin is not None]
+            if not indices:
+                continue
+            for index, plan in variable:
+                if min(indices) < index < max(indices):
+                    errors.append(
+                        error(
+                            f"a plan with a variable trigger between the plans of {_show(key)}: "
+                            "the rewrite cannot keep its place in that goal's plan order",
+                            plan.span,
+                            notes=("move it before or after the goal's plans",),
+                        )
+                    )
+        return bool(variable)
+
+    def _refuse_included(self, owner: dict[int, tuple], errors: list[Diagnostic]) -> None:
+        """AP contexts in an included file: this output cannot rewrite that file."""
+        top = {id(item) for item in _all_items(self.program.items, includes=False)}
+        for plan in self.all_plans:
+            if id(plan) in top or id(plan) in owner:
+                continue
+            try:
+                marked = find_ap_literals(plan, "beliefs", self.rule_heads)
+            except SelectError:
+                marked = []
+            if marked:
+                errors.append(
+                    error(
+                        "active perception in an included file is not rewritten with the "
+                        "file that includes it",
+                        plan.span,
+                        notes=("rewrite the included file on its own, or move its plans here",),
+                    )
+                )
+
     def _refuse_outside(
         self, owner: dict[int, tuple], groups: set[tuple], errors: list[Diagnostic]
     ) -> None:
@@ -541,13 +602,15 @@ class _Rewrite:
                 items.append(plan)
                 provenance.append(None)
             needs |= shape.needs
-        for plan in self._no_op_reveals(needs):
-            items.append(plan)
-            provenance.append(None)
-        for item in common_items(frozenset(needs), self.runtime):
-            items.append(item)
-            if isinstance(item, Plan):
-                provenance.append(None)
+        shared = [*self._no_op_reveals(needs), *common_items(frozenset(needs), self.runtime)]
+        if self.catch_all:
+            # before every plan: a +!G plan would otherwise take the update/reveal goals
+            first = next((i for i, item in enumerate(items) if isinstance(item, Plan)), len(items))
+            items[first:first] = shared
+            provenance[:0] = [None] * sum(isinstance(item, Plan) for item in shared)
+            return items, provenance
+        items.extend(shared)
+        provenance.extend(None for item in shared if isinstance(item, Plan))
         return items, provenance
 
     def _included(self, items: tuple[Item, ...]) -> list[int | None]:
@@ -591,14 +654,15 @@ def _general_test_plan(plan: Plan) -> bool:
     return len(names) == len(set(names))
 
 
-def _all_items(items) -> list[Item]:
-    """Items with directive blocks and included files flattened, in load order."""
+def _all_items(items: tuple[Item, ...] | list[Item], includes: bool = True) -> list[Item]:
+    """Items with directive blocks (and included files, unless not ``includes``) flattened."""
     out: list[Item] = []
     for item in items:
         if isinstance(item, DirectiveBlock):
-            out.extend(_all_items(item.items))
+            out.extend(_all_items(item.items, includes))
         elif isinstance(item, Directive) and item.included is not None:
-            out.extend(_all_items(item.included.items))
+            if includes:
+                out.extend(_all_items(item.included.items, includes))
         else:
             out.append(item)
     return out
@@ -615,6 +679,13 @@ def _show(key: tuple) -> str:
 
 def _non_goal_error(plan: Plan) -> Diagnostic:
     trigger = plan.trigger
+    if isinstance(trigger.literal, Var):
+        return error(
+            "active perception in the context of a plan with a variable trigger "
+            f"({trigger.op}{'!' if trigger.type == 'achieve' else '?'}"
+            f"{trigger.literal.name}) is not supported: it is relevant to every goal",
+            plan.span,
+        )
     kinds = {"achieve": "goal", "test": "test-goal", "belief": "belief"}
     what = f"{trigger.op}{kinds.get(trigger.type, trigger.type)}"
     return error(

@@ -92,6 +92,14 @@ def test_user_failure_plan_handles_a_failure_once_whatever_plan_failed() -> None
         assert texts == ["first", "handled(ia_failed)", "after"], options.describe()
 
 
+def test_a_variable_trigger_plan_after_the_goal_still_catches_only_what_it_did() -> None:
+    source = (ROOT / "examples" / "ap" / "catch_all_goal.asl").read_text()
+    assert [t for _, t in prints(source)] == ["z", "catch"]
+    for approach in (1, 2, 3, 4, 5):
+        texts = [t for _, t in prints(source, Options.preset(approach))]
+        assert texts == ["look", "z", "catch"], approach
+
+
 def test_goal_with_no_applicable_plan_fails_like_in_jason() -> None:
     source = (
         "!start.\n+!start <- !g; .print(after).\n"
@@ -110,9 +118,10 @@ PROGRAMS = sorted((ROOT / "golden").glob("*/input.asl")) + sorted(
     (ROOT / "examples" / "ap").glob("*.asl")
 )
 # Not compared: ap_block carries its own options (the direct run would use others);
-# multi_goal patrols forever by design; unbound_arguments posts a goal with a free
-# argument, which reveals may bind (docs/approaches.md, known limits).
-LEFT_OUT = {"ap_block", "multi_goal", "unbound_arguments.asl"}
+# multi_goal patrols forever by design; the SAR agents need their world and includes
+# (the experiments run them); unbound_arguments posts a goal with a free argument,
+# which reveals may bind (docs/approaches.md, known limits).
+LEFT_OUT = {"ap_block", "multi_goal", "sar_scout", "sar_rescuer", "unbound_arguments.asl"}
 _BELIEF_GOAL = re.compile(r"\+!ap_on_(added|removed)_\w+\(([^\[]*)(\[.*\])?\)$")
 
 
