@@ -149,21 +149,6 @@ def environment_parts(
     return inner, world, homes, MissionEnd(scout="scout", limit_ms=scenario.mission_ms)
 
 
-def build_environment(
-    scenario: Scenario,
-    row: Row,
-    run: int,
-    seed: int,
-    backend: str,
-    setup: MissionSetup = DEFAULT_SETUP,
-    world_config: WorldConfig | None = None,
-) -> SarEnvironment:
-    """The world and vehicles of one mission."""
-    return SarEnvironment(
-        *environment_parts(scenario, row, run, seed, backend, setup, world_config)
-    )
-
-
 def run_mission(
     scenario: Scenario,
     row: Row,
@@ -177,7 +162,7 @@ def run_mission(
 ) -> MissionResult:
     """Fly one mission of ``row`` and measure it."""
     started = time.perf_counter()
-    env = build_environment(scenario, row, run, seed, backend, setup, world_config)
+    env = SarEnvironment(*environment_parts(scenario, row, run, seed, backend, setup, world_config))
     log: list[str] = []
 
     def output(agent: str, text: str) -> None:
