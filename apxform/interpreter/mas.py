@@ -280,6 +280,8 @@ class Mas:
                         busy = True
                 if self.env is not None:
                     self.env.step(self.clock.now())
+                    # the world may have answered an action or sent a message meanwhile
+                    busy = busy or any(not ag.idle() for ag in self.agents)
                 if busy:
                     continue
                 wake = self._next_wakeup()

@@ -302,3 +302,30 @@ def test_external_event_deliberation_without_option_leaves_nothing_behind() -> N
     assert mas.run(max_cycles=1000) == "quiescent"
     assert lines == ["revealing"]
     assert not ag.intentions and not ag.events
+
+
+class LateEnvironment(LoggingEnvironment):
+    """Answers an action two steps later, when the agents have nothing else to do."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.pending: list[list[object]] = []
+
+    def act(self, agent: str, action: Literal, done: object) -> None:
+        self.actions.append((self._now(), agent, repr(action)))
+        self.pending.append([2, done])
+
+    def step(self, now: float) -> None:
+        for entry in list(self.pending):
+            entry[0] -= 1  # type: ignore[operator]
+            if entry[0] == 0:
+                self.pending.remove(entry)
+                entry[1](True, None)  # type: ignore[operator]
+
+
+def test_an_action_answered_in_env_step_is_not_lost() -> None:
+    lines, _ = run("""
+        !m.
+        +!m <- go; .print(after).
+    """, env=LateEnvironment())
+    assert lines == ["after"]
