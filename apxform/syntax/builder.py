@@ -486,6 +486,26 @@ class Builder:
         return Literal(functor, args, annots, negated, namespace, tail, quoted,
                        span=self.span(first, c[-1]))
 
+    def atom(self, c: list) -> Literal:
+        tok = c[0]
+        functor, quoted = _atom_text(tok)
+        start, line, column = tok[2], tok[3], tok[4]
+        n = len(tok[1])
+        span = make_span(self.file, start, start + n, line, column, line, column + n)
+        return Literal(functor, quoted=quoted, span=span) if quoted else Literal(functor, span=span)
+
+    def structure(self, c: list) -> Literal:
+        tok = c[0]
+        functor, quoted = _atom_text(tok)
+        return Literal(functor, c[1].items, quoted=quoted, span=self.span(tok, c[1]))
+
+    def plain_var(self, c: list) -> Var:
+        tok = c[0]
+        start, line, column = tok[2], tok[3], tok[4]
+        n = len(tok[1])
+        return Var(intern(tok[1]),
+                   span=make_span(self.file, start, start + n, line, column, line, column + n))
+
     def args(self, c: list) -> _Args:
         return _Args(tuple(c[1]), self.span(c[0], c[2]))
 
