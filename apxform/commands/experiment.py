@@ -79,7 +79,7 @@ def experiment(
 ) -> None:
     """Run the thesis's search-and-rescue SCENARIO and compare with its table."""
     from apxform.experiments import report
-    from apxform.experiments.agents import agents_dir
+    from apxform.experiments.agents import agents_dir, mission_agents
     from apxform.experiments.runner import plan_tasks, run_tasks
     from apxform.experiments.scenarios import SCENARIOS
     from apxform.experiments.stats import format_table, table_rows, thesis_rows
@@ -100,6 +100,10 @@ def experiment(
         sys.exit(2)
     tasks = plan_tasks(chosen, runs, seed, backend, experiments or None, directory)
     try:
+        # Load every row's agents here first: a mistake in them is reported once, located,
+        # before any worker process starts.
+        for number in sorted({t.experiment for t in tasks}):
+            mission_agents(chosen, chosen.row(number), directory)
         if quiet:
             results = run_tasks(tasks, jobs)
         else:

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import shutil
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 
 from apxform.cli import cli
-from apxform.experiments.agents import mission_agents
+from apxform.experiments.agents import EXAMPLES_DIR, mission_agents
 from apxform.experiments.runner import plan_tasks, run_mission
 from apxform.experiments.scenarios import SCENARIO1, SCENARIO2, Row, Scenario
 from apxform.experiments.world import VictimSpec
@@ -97,7 +99,7 @@ def test_tasks_cover_every_row_and_run_in_table_order() -> None:
     assert len(tasks) == 10
 
 
-def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: object) -> None:
+def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: Path) -> None:
     runner = CliRunner()
     result = runner.invoke(
         cli,
@@ -107,10 +109,10 @@ def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: object
     assert result.exit_code == 0, result.output
     assert "apxform (inprocess, 1 runs per row, seed 0):" in result.output
     assert "thesis, Table 5.7:" in result.output
-    document = json.loads((tmp_path / "scenario1.json").read_text())  # type: ignore[operator]
+    document = json.loads((tmp_path / "scenario1.json").read_text())
     [row] = document["rows"]
     assert row["experiment"] == 5 and row["thesis"]["rescued"]["mean"] == 6.0
-    lines = (tmp_path / "scenario1.csv").read_text().splitlines()  # type: ignore[operator]
+    lines = (tmp_path / "scenario1.csv").read_text().splitlines()
     assert lines[0].startswith("scenario,experiment,run,seed,backend,rescued,buoys")
     assert len(lines) == 2
 
@@ -119,3 +121,24 @@ def test_experiment_command_refuses_an_unknown_row() -> None:
     result = CliRunner().invoke(cli, ["experiment", "scenario2", "--experiment", "9"])
     assert result.exit_code == 2
     assert "Table 5.8 has experiments 1-5" in result.output
+
+
+def test_a_mistake_in_an_agent_is_a_located_error_with_status_2(tmp_path: Path) -> None:
+    agents = tmp_path / "sar"
+    shutil.copytree(EXAMPLES_DIR, agents)
+    scout = agents / "scout.asl"
+    scout.write_text(scout.read_text().replace("!sweep(Y0);", "!sweep(Y0;"))
+    result = CliRunner().invoke(
+        cli,
+        ["experiment", "scenario1", "--runs", "2", "--jobs", "2", "--quiet",
+         "--agents", str(agents), "--out", str(tmp_path / "out")],
+    )  # fmt: skip
+    assert result.exit_code == 2
+    assert f"{scout}:" in result.output and "error:" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_missing_agents_directory_is_an_error_with_status_2(tmp_path: Path) -> None:
+    result = CliRunner().invoke(cli, ["experiment", "scenario1", "--agents", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "search-and-rescue agents are not in" in result.output
