@@ -83,6 +83,7 @@ def experiment(
     from apxform.experiments.runner import plan_tasks, run_tasks
     from apxform.experiments.scenarios import SCENARIOS
     from apxform.experiments.stats import format_table, table_rows, thesis_rows
+    from apxform.interpreter.cycle import RunawayError
 
     chosen = SCENARIOS[scenario]
     known = {r.experiment for r in chosen.rows}
@@ -111,6 +112,9 @@ def experiment(
                 length=len(tasks), label=f"{scenario} ({backend})", file=sys.stderr
             ) as bar:
                 results = run_tasks(tasks, jobs, on_done=lambda _: bar.update(1))
+    except RunawayError as exc:
+        click.echo(f"error: an agent ran away: {exc}", err=True)
+        sys.exit(2)
     except DiagnosticError as exc:
         for d in exc.diagnostics:
             source = d.span and Path(str(d.span.file))
