@@ -24,17 +24,25 @@ from apxform.syntax.errors import DiagnosticError, error
 from apxform.syntax.parser import parse_program
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[2] / "examples" / "sar"
-"""Where the agents live in a source checkout."""
+"""Where the agents live in a source checkout (an installed wheel does not ship them)."""
 
 
 def agents_dir(override: str | os.PathLike[str] | None = None) -> Path:
-    """The directory holding the SAR agents and ``.mas2j`` files."""
-    path = Path(override) if override is not None else EXAMPLES_DIR
-    if not (path / "scenario1.mas2j").is_file():
-        raise DiagnosticError(
-            [error(f"the search-and-rescue agents are not in {path} (give --agents DIR)", None)]
-        )
-    return path
+    """The directory holding the SAR agents and ``.mas2j`` files: ``override``, else the
+    source checkout's ``examples/sar``, else ``examples/sar`` below the working directory."""
+    candidates = (
+        [Path(override)] if override is not None else [EXAMPLES_DIR, Path("examples", "sar")]
+    )
+    for path in candidates:
+        if (path / "scenario1.mas2j").is_file():
+            return path.resolve()
+    raise DiagnosticError(
+        [
+            error(
+                f"the search-and-rescue agents are not in {candidates[0]} (give --agents DIR)", None
+            )
+        ]
+    )
 
 
 def _is_ap(term: object) -> bool:

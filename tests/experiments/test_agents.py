@@ -8,7 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from apxform.cli import cli
-from apxform.experiments.agents import EXAMPLES_DIR, with_beliefs, with_lifetimes
+from apxform.experiments.agents import agents_dir, with_beliefs, with_lifetimes
 from apxform.syntax.ast import Directive, Literal, Plan, Program
 from apxform.syntax.parser import parse_file, parse_program
 from apxform.syntax.printer import print_program
@@ -64,14 +64,14 @@ def passive_part(program: Program, helpers: set[str]) -> tuple[object, ...]:
 def test_ap_agent_differs_only_by_annotations_ap_plans_and_apply_ap(
     passive: str, active: str, helpers: set[str]
 ) -> None:
-    plain = parse_file(EXAMPLES_DIR / passive)
-    ap = parse_file(EXAMPLES_DIR / active)
+    plain = parse_file(agents_dir() / passive)
+    ap = parse_file(agents_dir() / active)
     assert passive_part(ap, helpers) == _strip_ap_annotation(plain.items)
     assert len(ap.items) > len(plain.items)
 
 
 def test_with_lifetimes_changes_only_the_named_beliefs() -> None:
-    program = parse_file(EXAMPLES_DIR / "rescuer_ap.asl")
+    program = parse_file(agents_dir() / "rescuer_ap.asl")
     text = print_program(with_lifetimes(program, {"range": 10000}))
     assert "range[ap(10000)]" in text
     assert "victim_position(N, _, _)[ap(5000)]" in text
@@ -84,7 +84,7 @@ def test_with_beliefs_replaces_same_name_and_arity_only() -> None:
 
 
 def test_apxform_run_flies_the_scenario_1_project() -> None:
-    result = CliRunner().invoke(cli, ["run", str(EXAMPLES_DIR / "scenario1.mas2j")])
+    result = CliRunner().invoke(cli, ["run", str(agents_dir() / "scenario1.mas2j")])
     assert result.exit_code == 0, result.output
     assert "[scout] search finished, going home" in result.output
     assert "[rescuer1] I am rescuing" in result.output

@@ -11,7 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 from apxform.cli import cli
-from apxform.experiments.agents import EXAMPLES_DIR, mission_agents
+from apxform.experiments.agents import agents_dir, mission_agents
 from apxform.experiments.runner import plan_tasks, run_mission
 from apxform.experiments.scenarios import SCENARIO1, SCENARIO2, Row, Scenario
 from apxform.experiments.world import VictimSpec
@@ -125,7 +125,7 @@ def test_experiment_command_refuses_an_unknown_row() -> None:
 
 def test_a_mistake_in_an_agent_is_a_located_error_with_status_2(tmp_path: Path) -> None:
     agents = tmp_path / "sar"
-    shutil.copytree(EXAMPLES_DIR, agents)
+    shutil.copytree(agents_dir(), agents)
     scout = agents / "scout.asl"
     scout.write_text(scout.read_text().replace("!sweep(Y0);", "!sweep(Y0;"))
     result = CliRunner().invoke(
