@@ -251,7 +251,9 @@ def _observe(record: TraceRecord, provenance: tuple[int | None, ...] | None) -> 
             index = provenance[index] if index is not None and index < len(provenance) else None
             if index is None:
                 return None  # a generated plan: not observed
-        return f"#{index} {_no_vars(strip_annotations(record.text))}"
+        # the original plan is what is observed; its event may be a generated one (a
+        # belief-triggered plan becomes an internal goal), the bindings show in prints
+        return f"#{index}"
     if kind == "failure":
         goal, _, error = record.text.rpartition(" error(")
         if error.startswith(AP_FAILED):

@@ -61,7 +61,13 @@ AP_PLANS: dict[str, tuple[tuple[str, int], ...]] = {
     ),
 }
 
-ALARM_PLANS = ('+alarm <- .print("alarm on").', '-alarm <- .print("alarm off").')
+ALARM_PLANS = (
+    '+alarm <- .print("alarm on").',
+    '-alarm <- .print("alarm off").',
+    # belief-triggered plans with AP contexts: an alarm makes the agent look for a victim
+    '+alarm : v(X)[ap(1000)] <- .print("alarm, victim at ", X).',
+    '+alarm : not w[ap] <- .print("alarm, no w").',
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -243,6 +249,8 @@ def _plan(draw, goal_index: int, plan_index: int, goals: list[_Goal], annotation
         trigger = f"+!{goal.name}({arg})"
     else:
         trigger = f"+!{goal.name}"
+    if draw(st.integers(0, 9)) == 0:
+        trigger += draw(st.sampled_from(("[source(b)]", "[source(self)]")))
     conjuncts: list[str] = []
     bound = [trigger_var] if trigger_var else []
     ap_count = 0
@@ -315,7 +323,9 @@ def cases(draw, annotation: str = "beliefs", ap: bool = True) -> Case:
         lines.append(goals_line)
     if initial:
         lines.insert(len([x for x in lines if x.startswith("!step")]), initial)
-    alarm_plans = draw(st.lists(st.sampled_from(ALARM_PLANS), max_size=2, unique=True))
+    alarm_plans = draw(st.lists(st.sampled_from(ALARM_PLANS), max_size=3, unique=True))
+    if annotation == "plans" or not ap:
+        alarm_plans = [p for p in alarm_plans if "[ap" not in p]
     lines += alarm_plans
     for goal in goals:
         lines += goal.plans

@@ -24,7 +24,7 @@ COMBINATIONS = all_valid_options()
 RUNTIMES = ("internal-action", "portable")
 
 #: examples per combination: a few in CI, all of APXFORM_HYPOTHESIS_EXAMPLES in a long run
-PER_COMBINATION = int(os.environ.get("APXFORM_HYPOTHESIS_EXAMPLES", "0")) or 4
+PER_COMBINATION = int(os.environ.get("APXFORM_HYPOTHESIS_EXAMPLES", "0")) or 8
 
 
 def assert_same_behaviour(case: Case, options: Options, runtime: str) -> None:
