@@ -27,7 +27,8 @@ from apxform.syntax.builder import Builder, BuildError
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error
 from apxform.syntax.tables import Tables, grammar_text, load_tables
 
-__all__ = ["grammar_text", "parse_body", "parse_file", "parse_plan", "parse_program", "parse_term"]
+__all__ = ["grammar_text", "original_items", "parse_body", "parse_file", "parse_plan",
+           "parse_program", "parse_term"]
 
 _MAX_ERRORS = 20
 # regular-expression terminals, in the order the scanner tries them (NUMBER before ATOM: `.5`)
@@ -358,10 +359,27 @@ def _run(text: str, file: str, start: str) -> object:
 # ---------------------------------------------------------------- public API
 
 
+# the last programs parsed, so that printing one after a pass need not parse its source again
+_RECENT: dict[tuple[str, str], tuple] = {}
+_RECENT_SIZE = 8
+
+
 def parse_program(text: str, file: str = "<string>") -> Program:
     """Parse an agent program (``.asl`` text); includes are not resolved."""
-    items = _run(text, file, "start")
-    return Program(tuple(items), file, text)  # type: ignore[arg-type]
+    items = tuple(_run(text, file, "start"))  # type: ignore[arg-type]
+    with _lock:
+        _RECENT.pop((file, text), None)
+        _RECENT[(file, text)] = items
+        while len(_RECENT) > _RECENT_SIZE:
+            del _RECENT[next(iter(_RECENT))]
+    return Program(items, file, text)
+
+
+def original_items(text: str, file: str) -> tuple:
+    """The components of ``text`` as parsed (from the last parses when there), for the printer."""
+    with _lock:
+        items = _RECENT.get((file, text))
+    return items if items is not None else parse_program(text, file).items
 
 
 def parse_file(path: str | os.PathLike[str], include_paths: Sequence[str | os.PathLike[str]] = ()

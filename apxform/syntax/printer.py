@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 import re
 from decimal import Decimal
-from functools import lru_cache
 
 from apxform.syntax.ast import (
     Belief,
@@ -321,14 +320,13 @@ def _directive_head(name: str, args: tuple) -> str:
 # ---------------------------------------------------------------- span-preserving output
 
 
-@lru_cache(maxsize=8)
 def _originals(file: str, source: str) -> dict[int, tuple[object, int]] | None:
     """Items as originally parsed, by start offset, with where their leading text begins."""
     from apxform.syntax.errors import DiagnosticError
-    from apxform.syntax.parser import parse_program
+    from apxform.syntax.parser import original_items
 
     try:
-        program = parse_program(source, file)
+        items = original_items(source, file)
     except DiagnosticError:
         return None
     found: dict[int, tuple[object, int]] = {}
@@ -341,7 +339,7 @@ def _originals(file: str, source: str) -> dict[int, tuple[object, int]] | None:
                 walk(item.items, head_end)
             lead = item.span.end  # type: ignore[union-attr]
 
-    walk(program.items, 0)
+    walk(items, 0)
     return found
 
 
