@@ -41,9 +41,9 @@ class MissionSetup:
     """Vehicles and noise of the mission; the thesis's values where it gives them.
 
     The thesis's scout was limited to 3 m/s (``MPC_XY_VEL_MAX``). The rescuers'
-    2 m/s is our calibration (docs/experiments.md): PX4's default acceleration
-    limits over hops of 10-15 m average about that; at 3 m/s every setup-1 victim
-    but one was reached in time whatever the agents did.
+    2 m/s is our calibration (docs/experiments.md): PX4's acceleration and jerk
+    limits keep hops of 10-15 m well below its cruise speed; at 3 m/s every setup-1
+    victim but one was reached in time whatever the agents did.
     """
 
     homes: tuple[tuple[str, float, float], ...] = (
