@@ -65,6 +65,12 @@ from apxform.syntax.errors import DiagnosticError, render
     default=None,
     help="Directory with the SAR agents and .mas2j files (default: examples/sar).",
 )
+@click.option(
+    "--log",
+    "keep_log",
+    is_flag=True,
+    help="Keep the agents' .print output of every mission in the JSON file.",
+)
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def experiment(
     scenario: str,
@@ -75,6 +81,7 @@ def experiment(
     out_dir: str,
     experiments: tuple[int, ...],
     agents_directory: str | None,
+    keep_log: bool,
     quiet: bool,
 ) -> None:
     """Run the thesis's search-and-rescue SCENARIO and compare with its table."""
@@ -99,7 +106,7 @@ def experiment(
         for d in exc.diagnostics:
             click.echo(render(d, None), err=True)
         sys.exit(2)
-    tasks = plan_tasks(chosen, runs, seed, backend, experiments or None, directory)
+    tasks = plan_tasks(chosen, runs, seed, backend, experiments or None, directory, keep_log)
     try:
         # Load every row's agents here first: a mistake in them is reported once, located,
         # before any worker process starts.

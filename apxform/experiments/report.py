@@ -74,7 +74,7 @@ def write_json(
         "thesis_table": scenario.table,
         "settings": settings,
         "rows": [_summary_dict(s) for s in summaries],
-        "missions": [r.as_dict() for r in results],
+        "missions": [r.as_dict(with_log=bool(r.log)) for r in results],
     }
     path.write_text(json.dumps(document, indent=2) + "\n", encoding="utf-8")
 

@@ -207,6 +207,7 @@ class Task:
     seed: int
     backend: str
     agents_directory: str | None = None
+    keep_log: bool = False
 
 
 def run_task(task: Task) -> MissionResult:
@@ -219,6 +220,7 @@ def run_task(task: Task) -> MissionResult:
         task.seed,
         task.backend,
         agents_directory=task.agents_directory,
+        keep_log=task.keep_log,
     )
 
 
@@ -229,11 +231,12 @@ def plan_tasks(
     backend: str,
     experiments: Sequence[int] | None = None,
     agents_directory: str | None = None,
+    keep_log: bool = False,
 ) -> list[Task]:
     """Every (row, run) of ``scenario``, in table order."""
     rows = [r for r in scenario.rows if experiments is None or r.experiment in experiments]
     return [
-        Task(scenario.name, row.experiment, run, seed, backend, agents_directory)
+        Task(scenario.name, row.experiment, run, seed, backend, agents_directory, keep_log)
         for row in rows
         for run in range(1, runs + 1)
     ]

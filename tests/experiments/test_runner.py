@@ -103,7 +103,7 @@ def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: Path) 
     runner = CliRunner()
     result = runner.invoke(
         cli,
-        ["experiment", "scenario1", "--runs", "1", "--experiment", "5", "--quiet",
+        ["experiment", "scenario1", "--runs", "1", "--experiment", "5", "--quiet", "--log",
          "--out", str(tmp_path)],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
@@ -112,6 +112,8 @@ def test_experiment_command_prints_both_tables_and_writes_files(tmp_path: Path) 
     document = json.loads((tmp_path / "scenario1.json").read_text())
     [row] = document["rows"]
     assert row["experiment"] == 5 and row["thesis"]["rescued"]["mean"] == 6.0
+    [mission] = document["missions"]
+    assert any("[scout] search finished" in line for line in mission["log"])
     lines = (tmp_path / "scenario1.csv").read_text().splitlines()
     assert lines[0].startswith("scenario,experiment,run,seed,backend,rescued,buoys")
     assert len(lines) == 2
