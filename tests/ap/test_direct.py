@@ -234,7 +234,7 @@ def test_a_reveal_runs_as_a_sub_goal_and_the_deliberation_resumes_after_it() -> 
         '!g.\n+!g : v[ap] <- .print("chosen").\n'
         "+?v[ap] <- .wait(250); T = system.time; +v[lu(T)].\n"
     )
-    assert events(program, INDIVIDUAL_TIME)[-2:] == [(250, "plan", "#0 +!g"), (250, "print", "chosen")]
+    assert events(program, INDIVIDUAL_TIME)[-2:] == [(250, "plan", "#0"), (250, "print", "chosen")]
 
 
 def test_the_chosen_plan_runs_with_the_first_solution_of_its_context_after_the_reveals() -> None:
