@@ -4,6 +4,11 @@ Prints ``.print`` output as Jason does (``[agent] text``); ``--trace`` prints th
 structured trace instead. Syntax and load errors are rendered with their
 location and exit with status 2; a runaway program (cycle limit, intention
 depth) stops with a clear message and status 2 too.
+
+Active perception runs two ways: ``--approach N`` rewrites the program first
+(``apxform.directives.rewrite``) and runs the result on the stock cycle;
+``--direct N`` runs the original program with the direct option selection of
+``apxform.interpreter.ap``. The option flags override either preset.
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ from typing import Any
 
 import click
 
+from apxform.directives.options import CHOICES
 from apxform.syntax.errors import DiagnosticError, render
 
 
@@ -27,13 +33,30 @@ def _fail(diagnostics: list[Any]) -> None:
     sys.exit(2)
 
 
-def _transformer(approach: int | None) -> Any:
-    if approach is None:
+def _usage(message: str) -> None:
+    click.echo(f"apxform run: error: {message}", err=True)
+    sys.exit(2)
+
+
+def _options(approach: int | None, flags: dict[str, str | None]) -> Any:
+    """The validated option combination of a preset and the explicit flags, or None."""
+    from apxform.directives.options import InvalidOptions, Options
+
+    given = {name: value for name, value in flags.items() if value is not None}
+    if approach is None and not given:
+        return None
+    base = Options.preset(approach) if approach is not None else Options()
+    values = {name: getattr(base, name) for name in CHOICES}
+    try:
+        return Options(**{**values, **given}).validate()
+    except InvalidOptions as e:
+        _usage(f"invalid options: {e}")
+
+
+def _transformer(options: Any) -> Any:
+    if options is None:
         return None
     from apxform.directives import rewrite
-    from apxform.directives.options import Options
-
-    options = Options.preset(approach)
 
     def transform(program: Any) -> Any:
         result = rewrite(program, options)
@@ -47,58 +70,80 @@ def _transformer(approach: int | None) -> Any:
     return transform
 
 
+def _option_flag(name: str) -> Any:
+    return click.option(
+        f"--{name}", type=click.Choice(CHOICES[name]), default=None,
+        help=f"AP {name} option (overrides the value of --approach/--direct).",
+    )
+
+
 @click.command()
 @click.argument("source", type=click.Path(exists=True, dir_okay=False))
 @click.option("--approach", type=click.IntRange(1, 5), default=None,
               help="Rewrite with active-perception approach N (1-5) before running.")
+@click.option("--direct", type=click.IntRange(1, 5), default=None,
+              help="Run the original program with the direct AP semantics of approach N (1-5).")
+@_option_flag("annotation")
+@_option_flag("mode")
+@_option_flag("context")
+@_option_flag("expiry")
+@_option_flag("order")
 @click.option("--max-cycles", type=int, default=5_000_000, show_default=True,
               help="Stop with an error after this many reasoning cycles.")
 @click.option("--trace", "show_trace", is_flag=True, help="Print the structured trace.")
 @click.option("--vehicle", "vehicles", multiple=True,
               help="MAVLink URL of each agent's vehicle ('sim' = built-in simulated vehicle).")
+@click.option("--manifest", type=click.Path(exists=True, dir_okay=False), default=None,
+              help="MAVLink manifest (actions and percepts) instead of the bundled ArduCopter one.")
+@click.option("--speedup", type=click.FloatRange(min=0.0, min_open=True), default=1.0,
+              show_default=True, help="How much faster than real time simulated vehicles run.")
 @click.option("-I", "include_paths", multiple=True, type=click.Path(file_okay=False),
               help="Directory searched by { include(...) }.")
-@click.option("--wall-clock", is_flag=True, help="Use real time instead of the virtual clock.")
-def run(source: str, approach: int | None, max_cycles: int, show_trace: bool,
-        vehicles: tuple[str, ...], include_paths: tuple[str, ...], wall_clock: bool) -> None:
+@click.option("--wall-clock", is_flag=True,
+              help="Use real time instead of the virtual clock (automatic with a real vehicle).")
+def run(source: str, approach: int | None, direct: int | None, annotation: str | None,
+        mode: str | None, context: str | None, expiry: str | None, order: str | None,
+        max_cycles: int, show_trace: bool, vehicles: tuple[str, ...], manifest: str | None,
+        speedup: float, include_paths: tuple[str, ...], wall_clock: bool) -> None:
     """Run SOURCE (an agent .asl, named after the file, or a .mas2j project)."""
     from apxform.interpreter.clock import VirtualClock, WallClock
     from apxform.interpreter.cycle import RunawayError
-    from apxform.interpreter.project import (
-        build_mas,
-        environment_from_project,
-        specs_from_asl,
-        specs_from_mas2j,
-    )
+    from apxform.interpreter.project import build_mas, specs_from_asl, specs_from_mas2j
     from apxform.interpreter.trace import Trace
 
+    if approach is not None and direct is not None:
+        _usage("give either --approach (rewrite) or --direct (direct semantics), not both")
+    flags = {"annotation": annotation, "mode": mode, "context": context,
+             "expiry": expiry, "order": order}
+    options = _options(approach if direct is None else direct, flags)
+    selection_factory = None
+    transform = None
+    if direct is not None:
+        from apxform.interpreter.ap import direct_selection
+
+        def selection_factory() -> Any:
+            return direct_selection(options)
+    else:
+        # Option flags alone rewrite, as in ``apxform transform``.
+        transform = _transformer(options)
+
     sys.setrecursionlimit(max(sys.getrecursionlimit(), 20_000))
-    transform = _transformer(approach)
-    project = None
+    trace = Trace() if show_trace else None
+    output = (lambda agent, text: None) if show_trace else _print_line
     try:
+        project = None
         if source.endswith(".mas2j"):
             project, specs = specs_from_mas2j(source, include_paths, transform)
         else:
             specs = specs_from_asl(source, include_paths)
             if transform is not None:
                 specs = [type(s)(s.name, transform(s.program), s.beliefs, s.goals) for s in specs]
-    except DiagnosticError as e:
-        _fail(e.diagnostics)
-        return
-    clock = WallClock() if wall_clock else VirtualClock()
-    env = None
-    names = [s.name for s in specs]
-    env_name = getattr(project, "environment", None) or ""
-    if vehicles or "mavlink" in env_name.lower():
-        from apxform.mavlink.bridge import create_environment
-
-        env = create_environment(list(vehicles) or ["sim"], names, clock)
-    elif project is not None:
-        env = environment_from_project(project)
-    trace = Trace() if show_trace else None
-    output = (lambda agent, text: None) if show_trace else _print_line
-    try:
-        mas = build_mas(specs, clock=clock, env=env, output=output, trace=trace)
+        clock: Any = WallClock() if wall_clock else VirtualClock()
+        env = _environment(project, [s.name for s in specs], vehicles, manifest, speedup, clock)
+        if env is not None and getattr(env, "requires_wall_clock", False) and not wall_clock:
+            clock = WallClock()
+        mas = build_mas(specs, clock=clock, env=env, output=output, trace=trace,
+                        selection_factory=selection_factory)
         mas.run(max_cycles=max_cycles)
     except DiagnosticError as e:
         _fail(e.diagnostics)
@@ -109,6 +154,24 @@ def run(source: str, approach: int | None, max_cycles: int, show_trace: bool,
         if trace is not None:
             for line in trace.lines():
                 click.echo(line)
+
+
+def _environment(project: Any, names: list[str], vehicles: tuple[str, ...],
+                 manifest: str | None, speedup: float, clock: Any) -> Any:
+    """The MAVLink bridge when asked for (a vehicle, a MAVLink environment), else the project's."""
+    from apxform.interpreter.project import environment_from_project
+
+    env_name = getattr(project, "environment", None) or ""
+    if vehicles or manifest is not None or "mavlink" in env_name.lower():
+        from apxform.mavlink.bridge import create_environment
+        from apxform.mavlink.manifest import load_manifest
+
+        loaded = load_manifest(manifest) if manifest is not None else None
+        return create_environment(list(vehicles) or ["sim"], names, clock,
+                                  manifest=loaded, speedup=speedup)
+    if project is not None:
+        return environment_from_project(project)
+    return None
 
 
 def _print_line(agent: str, text: str) -> None:
