@@ -1,0 +1,22 @@
+// Found by the equivalence property (tests/ap/test_regressions.py): the only AP
+// plan of v is for v(1); revealing v(2) is a no-op (no test goal that would fail).
+!g[ap, l_1].
++!g[ap, l_1] <- !update(v(2), 0)[ap]; !g[rp, l_1].
++!g[ap, l_2] <- !g[rp, l_2].
+
++!g[rp, l_1] : v(2) <- .print("p1").
++!g[rp, l_1] <- !g[ap, l_2].
++!g[rp, l_2] <- .print("p2").
+
++?v(1)[ap] <- .print("look at 1"); sense(v).
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, l_1, source(Source)|Others].
++!update(v(A1), T)[ap] : not v(1) = v(A1).
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S, Ms)) & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_copy(B, Stamp) :- B =.. [NS, F, Args, Annots] & C =.. [NS, F, Args, [Stamp|Annots]] & C.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.

@@ -1,0 +1,24 @@
+// Found by the equivalence property (tests/ap/test_regressions.py): v(2) is
+// revealed once, but under one-by-one (approach 4) its second conjunct is still
+// tested before z is revealed.
+!g[ap, l_1].
++!g[ap, l_1]
+   <- !update(v(2), 500)[ap];
+      if (not v(2)) { !update(v(2), 500)[ap]; if (not not v(2)) { !update(z, 100)[ap] } };
+      !g[rp, l_1].
+
++!g[rp, l_1] : not v(2) & v(2) & z <- .print("p1").
+-!g <- .print("g failed").
+
++?v(X)[ap] <- sense(v); .wait(40).
++?z[ap] <- .print("z seen"); +z.
++!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
+   <- !g[ap, l_1, source(Source)|Others].
++!update(B, T)[ap] : ap_updated(B, T).
++!update(B, T)[ap] <- .abolish(B); ?B[ap].
+ap_updated(B, 0) :- B.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.
+ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S, Ms)) & ap_age(H, M, S, Ms, Age) & Age <= T.
+ap_copy(B, Stamp) :- B =.. [NS, F, Args, Annots] & C =.. [NS, F, Args, [Stamp|Annots]] & C.
+ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) & Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms + 86400000) mod 86400000.
