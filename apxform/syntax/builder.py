@@ -36,6 +36,7 @@ from apxform.syntax.ast import (
     Var,
     While,
 )
+from apxform.syntax.precedence import BINARY, NOT, OR, REL, RIGHT
 
 __all__ = ["BuildError", "Builder", "make_span"]
 
@@ -67,14 +68,6 @@ make_span = _span_maker()
 _TRIGGER_TYPES = {"!": "achieve", "?": "test"}
 _ESCAPE = re.compile(r"\\(.)")
 
-# binding strength, loosest first (as in the printer)
-_OR, _AND, _NOT, _REL, _ADD, _MUL, _POW = range(1, 8)
-_LEVELS = {
-    "|": _OR, "&": _AND,
-    "<": _REL, "<=": _REL, ">": _REL, ">=": _REL, "==": _REL, "\\==": _REL, "=": _REL, "=..": _REL,
-    "+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW,
-}
-_RIGHT = (_OR, _AND, _POW)
 
 
 class BuildError(Exception):
@@ -403,10 +396,10 @@ class Builder:
         x = c[0]
         kind = type(x)
         if kind is _Seq:
-            node, _ = self._climb(x, 0, _OR)
+            node, _ = self._climb(x, 0, OR)
             return node
         if kind is _Not:
-            node, _ = self._climb([x], 0, _OR)
+            node, _ = self._climb([x], 0, OR)
             return node
         return x
 
@@ -414,10 +407,10 @@ class Builder:
         """Precedence climbing over ``items[i:]``, taking operators that bind at ``min_level``+."""
         unit = items[i]
         if type(unit) is _Not:
-            if min_level > _NOT:
+            if min_level > NOT:
                 raise BuildError(unit.token, "'not' needs parentheses here: (not ...)")
             items[i] = unit.operand
-            operand, i = self._climb(items, i, _NOT)
+            operand, i = self._climb(items, i, NOT)
             left = UnOp("not", operand, span=self.span(unit.token, operand))
         else:
             left = unit
@@ -425,12 +418,12 @@ class Builder:
         n = len(items)
         while i < n:
             op = items[i]
-            level = _LEVELS[op[1]]
+            level = BINARY[op[1]]
             if level < min_level:
                 break
-            right, i = self._climb(items, i + 1, level if level in _RIGHT else level + 1)
+            right, i = self._climb(items, i + 1, level if level in RIGHT else level + 1)
             left = BinOp(op[1], left, right, span=self.span(left, right))
-            if level == _REL and i < n and _LEVELS[items[i][1]] == _REL:
+            if level == REL and i < n and BINARY[items[i][1]] == REL:
                 raise BuildError(items[i], "relational operators do not chain: "
                                  "add parentheses, or use '&'")
         return left, i

@@ -36,20 +36,13 @@ from apxform.syntax.ast import (
     Var,
     While,
 )
+from apxform.syntax.precedence import ADD, AND, BINARY, MUL, NOT, OR, POW, PRIMARY, REL, UNARY
 
 __all__ = ["format_number", "print_item", "print_program", "print_term"]
 
-# binding strength, loosest first; `not` and unary operators are prefix levels
-_OR, _AND, _NOT, _REL, _ADD, _MUL, _POW, _UNARY, _PRIMARY = range(1, 10)
-_BINARY = {
-    "|": _OR, "&": _AND,
-    "<": _REL, "<=": _REL, ">": _REL, ">=": _REL, "==": _REL, "\\==": _REL, "=": _REL, "=..": _REL,
-    "+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW,
-}
-# the level each operand must reach to go without parentheses (left, right)
 _OPERANDS = {
-    _OR: (_AND, _OR), _AND: (_NOT, _AND), _REL: (_ADD, _ADD),
-    _ADD: (_ADD, _MUL), _MUL: (_MUL, _POW), _POW: (_UNARY, _POW),
+    OR: (AND, OR), AND: (NOT, AND), REL: (ADD, ADD),
+    ADD: (ADD, MUL), MUL: (MUL, POW), POW: (UNARY, POW),
 }
 _PLAIN_ATOM = re.compile(r"(?:[a-z]|\.[A-Za-z0-9_])(?:[A-Za-z0-9_]|\.[A-Za-z0-9_])*\Z")
 # `not` is read as the operator wherever a term may start; other keywords (div, if, begin...)
@@ -104,9 +97,9 @@ def _annots(annots: tuple, tail: object) -> str:
 
 
 def _list_text(items: tuple, tail: object) -> str:
-    text = ", ".join(_expr(x, _AND) for x in items)
+    text = ", ".join(_expr(x, AND) for x in items)
     if tail is not None:
-        text += "|" + _expr(tail, _AND)
+        text += "|" + _expr(tail, AND)
     return f"[{text}]"
 
 
@@ -122,16 +115,16 @@ def _literal(t: Literal) -> str:
         prefix += "~"
     text = prefix + _functor(t.functor, t.quoted)
     if t.args:
-        text += "(" + ", ".join(_expr(a, _OR) for a in t.args) + ")"
+        text += "(" + ", ".join(_expr(a, OR) for a in t.args) + ")"
     return text + _annots(t.annots, t.annots_tail)
 
 
 def _level(t: object) -> int:
     if type(t) is BinOp:
-        return _BINARY[t.op]
+        return BINARY[t.op]
     if type(t) is UnOp:
-        return _NOT if t.op == "not" else _UNARY
-    return _PRIMARY
+        return NOT if t.op == "not" else UNARY
+    return PRIMARY
 
 
 def _expr(t: object, need: int) -> str:
@@ -153,7 +146,7 @@ def _bare(t: object) -> str:
     if kind is ListTerm:
         return _list_text(t.items, t.tail)  # type: ignore[union-attr]
     if kind is BinOp:
-        level = _BINARY[t.op]  # type: ignore[union-attr]
+        level = BINARY[t.op]  # type: ignore[union-attr]
         left_need, right_need = _OPERANDS[level]
         return f"{_expr(t.left, left_need)} {t.op} {_expr(t.right, right_need)}"  # type: ignore[union-attr]
     if kind is UnOp:
@@ -163,7 +156,7 @@ def _bare(t: object) -> str:
     if kind is Plan:
         return "{ " + _plan(t, multiline=False) + " }"  # type: ignore[arg-type]
     if kind is Rule:
-        return "{ " + _literal(t.head) + " :- " + _expr(t.body, _OR) + " }"  # type: ignore[union-attr]
+        return "{ " + _literal(t.head) + " :- " + _expr(t.body, OR) + " }"  # type: ignore[union-attr]
     if kind is Body:
         return _code_body(t)  # type: ignore[arg-type]
     raise TypeError(f"not a term: {t!r}")
@@ -171,12 +164,12 @@ def _bare(t: object) -> str:
 
 def _unary(t: UnOp) -> str:
     if t.op == "not":
-        return "not " + _expr(t.operand, _NOT)
+        return "not " + _expr(t.operand, NOT)
     operand = t.operand
     if type(operand) is Number and format_number(operand.value)[:1].isdigit():
         # `-2` would read back as the number -2, not as a negation
         return f"{t.op}({_bare(operand)})"
-    text = _expr(operand, _UNARY)
+    text = _expr(operand, UNARY)
     if text[:1] in "+-":
         return f"{t.op} {text}"
     return t.op + text
@@ -199,9 +192,9 @@ def _plan(p: Plan, multiline: bool) -> str:
     if p.label is not None:
         head = _label(p.label) + " " + head
     if p.context is not None:
-        head += " : " + _expr(p.context, _OR)
+        head += " : " + _expr(p.context, OR)
     if p.goal_condition is not None:
-        head += " <: " + _expr(p.goal_condition, _OR)
+        head += " <: " + _expr(p.goal_condition, OR)
     text = head
     if p.body.formulas:
         formulas = [_formula(f) for f in p.body.formulas]
@@ -220,20 +213,20 @@ def _formula(f: object) -> str:
     kind = type(f)
     if kind is BodyLiteral:
         if f.op == "":  # type: ignore[union-attr]
-            return _expr(f.term, _OR)  # type: ignore[union-attr]
+            return _expr(f.term, OR)  # type: ignore[union-attr]
         return f.op + _bare(f.term)  # type: ignore[union-attr]
     if kind is If:
         parts = []
         for i, (condition, body) in enumerate(f.branches):  # type: ignore[union-attr]
             word = "if" if i == 0 else "elif"
-            parts.append(f"{word} ({_expr(condition, _OR)}) {_block(body)}")
+            parts.append(f"{word} ({_expr(condition, OR)}) {_block(body)}")
         if f.else_body is not None:  # type: ignore[union-attr]
             parts.append("else " + _block(f.else_body))  # type: ignore[union-attr]
         return " ".join(parts)
     if kind is While:
-        return f"while ({_expr(f.condition, _OR)}) {_block(f.body)}"  # type: ignore[union-attr]
+        return f"while ({_expr(f.condition, OR)}) {_block(f.body)}"  # type: ignore[union-attr]
     if kind is For:
-        return f"for ({_expr(f.condition, _OR)}) {_block(f.body)}"  # type: ignore[union-attr]
+        return f"for ({_expr(f.condition, OR)}) {_block(f.body)}"  # type: ignore[union-attr]
     if kind is Fork:
         return f" {f.op} ".join(_branch(b) for b in f.branches)  # type: ignore[union-attr]
     if kind is Body:
@@ -286,8 +279,8 @@ def print_term(term: object) -> str:
     if kind is Trigger:
         return _trigger(term)  # type: ignore[arg-type]
     if kind is Rule:
-        return _literal(term.head) + " :- " + _expr(term.body, _OR)  # type: ignore[union-attr]
-    return _expr(term, _OR)
+        return _literal(term.head) + " :- " + _expr(term.body, OR)  # type: ignore[union-attr]
+    return _expr(term, OR)
 
 
 def print_item(item: object) -> str:
@@ -296,7 +289,7 @@ def print_item(item: object) -> str:
     if kind is Belief:
         return _literal(item.literal) + "."  # type: ignore[union-attr]
     if kind is Rule:
-        return _literal(item.head) + " :- " + _expr(item.body, _OR) + "."  # type: ignore[union-attr]
+        return _literal(item.head) + " :- " + _expr(item.body, OR) + "."  # type: ignore[union-attr]
     if kind is InitialGoal:
         return item.op + _literal(item.literal) + "."  # type: ignore[union-attr]
     if kind is Plan:
@@ -313,7 +306,7 @@ def print_item(item: object) -> str:
 def _directive_head(name: str, args: tuple) -> str:
     text = _functor(name, False)
     if args:
-        text += "(" + ", ".join(_expr(a, _OR) for a in args) + ")"
+        text += "(" + ", ".join(_expr(a, OR) for a in args) + ")"
     return text
 
 
