@@ -400,18 +400,17 @@ def _fresh(fact: Struct, lifetime: float, now: float) -> bool:
 def check_freshness(agent: Agent, target: Struct, lifetime: float) -> bool:
     """§1 *updated*: a copy unifying with ``target`` is present and, if timed, recently stamped.
 
-    Every outdated copy the check finds is removed, without events, as the
-    original Java ``isUpdated`` does: a context never uses an outdated copy, and
-    a reveal that perceives nothing leaves the literal missing.
+    When no copy is fresh the literal is missing and its outdated copies are
+    removed, without events, before it is revealed (§1), so a reveal that
+    perceives nothing leaves it missing. When a copy is fresh nothing is removed.
     """
     now = agent.now()
-    updated = False
-    for fact in _copies(agent, target):
-        if _fresh(fact, lifetime, now):
-            updated = True
-        else:
-            agent.bb.remove_fact(fact)
-    return updated
+    copies = _copies(agent, target)
+    if any(_fresh(fact, lifetime, now) for fact in copies):
+        return True
+    for fact in copies:
+        agent.bb.remove_fact(fact)
+    return False
 
 
 def relevant_ap_plans(agent: Agent, request: Struct) -> list[tuple[Plan, dict]]:

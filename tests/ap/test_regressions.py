@@ -151,18 +151,20 @@ def test_one_by_one_tests_every_occurrence_of_a_literal_revealed_once(runtime: s
         assert_same_behaviour(case, options, runtime)
 
 
-def test_known_difference_an_outdated_copy_beside_a_fresh_one() -> None:
-    """KNOWN DIFFERENCE (docs/equivalence.md): ``u(1)`` is outdated, ``u(2)`` fresh.
+def test_known_difference_an_outdated_copy_before_a_fresh_one() -> None:
+    """KNOWN DIFFERENCE (docs/equivalence.md): ``u(1)`` is outdated and first, ``u(2)`` fresh.
 
-    The direct semantics removes every outdated copy a freshness check finds (as
-    the original Java ``isUpdated``), so ``u(V)[ap(500)] & r(V)`` cannot use the
-    stale ``u(1)``. Both runtimes keep it: ``active_perception.isUpdated`` stops at
-    the first fresh copy, the portable ``ap_updated`` rule never removes when a
-    copy is fresh. When either is fixed, its assertion below flips to ``direct``.
+    ``u`` is updated (a fresh copy exists), so the direct semantics removes nothing
+    and reveals nothing (§1: outdated copies go before a *reveal*); the context's
+    first solution is the stale ``u(1)``. The portable runtime agrees.
+    ``active_perception.isUpdated`` removes the outdated copies it scans before the
+    first fresh one, so there the context finds only ``u(2)``. When it is fixed,
+    the internal-action assertion below flips to the direct outcome.
+    (Found by the long run on combination 17.)
     """
     case = Case(
         "!s.\nr(1).\n"
-        "+!s <- +u(1)[lu(0)]; T = system.time; +u(2)[lu(T)]; !g.\n"
+        "+!s <- T = system.time; +u(2)[lu(T)]; +u(1)[lu(0)]; !g.\n"
         '+!g : u(V)[ap(500)] & r(V) <- .print("stale copy used ", V).\n'
         '+!g <- .print("no fresh u with r").\n'
         '+?u(X)[ap] <- .print("look").\n',
@@ -173,7 +175,7 @@ def test_known_difference_an_outdated_copy_beside_a_fresh_one() -> None:
     for approach in (2, 3, 5):
         options = Options.preset(approach)
         direct = [e for e in observed(run_direct(case, options), "a") if e[1] == "print"]
-        assert direct == [(0, "print", "no fresh u with r")]
-        for runtime in RUNTIMES:
-            plain = [e for e in observed(run_plain(case, options, runtime), "a") if e[1] == "print"]
-            assert plain == [(0, "print", "stale copy used 1")], runtime
+        assert direct == [(0, "print", "stale copy used 1")]
+        assert_same_behaviour(case, options, "portable")
+        plain = [e for e in observed(run_plain(case, options), "a") if e[1] == "print"]
+        assert plain == [(0, "print", "no fresh u with r")]
