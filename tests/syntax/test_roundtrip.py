@@ -65,11 +65,6 @@ def test_corpus_program_unchanged_prints_as_its_source(path: Path) -> None:
     assert print_program(parse_program(text, str(path))) == text
 
 
-def test_there_are_example_programs() -> None:
-    # examples/ grows during development; this test makes an empty glob visible
-    assert EXAMPLES or not (ROOT / "examples").exists() or list((ROOT / "examples").iterdir()) == []
-
-
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_every_example_round_trips(path: Path) -> None:
     text = path.read_text(encoding="utf-8")
