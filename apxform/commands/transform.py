@@ -8,6 +8,7 @@ command runs, so ``apxform --help`` starts fast.
 from __future__ import annotations
 
 import difflib
+import gc
 import os
 import re
 import sys
@@ -155,6 +156,8 @@ def run(request: Request) -> int:
     """The command's work; returns the exit status."""
     from apxform.syntax.errors import DiagnosticError
 
+    # a short run that builds large acyclic trees: the cyclic collector only costs time
+    gc.disable()
     r = request
     sources: dict[str, str] = {}
     try:

@@ -15,6 +15,7 @@ plans of an included file where its ``include`` is.
 from __future__ import annotations
 
 import dataclasses
+import gc
 from dataclasses import dataclass, field
 
 from apxform.directives.options import CHOICES, InvalidOptions, Options
@@ -125,7 +126,15 @@ def rewrite(
         raise DiagnosticError([error(f"runtime must be one of {', '.join(RUNTIMES)}", None)])
     if options is not None:
         _valid(options, None)
-    return _Rewrite(program, options, runtime).run()
+    # The rewrite makes many small acyclic nodes; with the cyclic collector on, its
+    # passes over the whole parsed program made a 1 MB rewrite superlinear.
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _Rewrite(program, options, runtime).run()
+    finally:
+        if collecting:
+            gc.enable()
 
 
 def _valid(options: Options, span: Span | None) -> Options:
@@ -419,14 +428,12 @@ class _Rewrite:
         shared update/reveal plans, skip exactly the reveals none of them matches.
         """
         plans = []
+        ap_plans_of: dict[tuple, list[Plan]] = {}
+        for plan in self.all_plans:
+            if is_ap_plan(plan) and isinstance(plan.trigger.literal, Literal):
+                ap_plans_of.setdefault(goal_key(plan.trigger.literal), []).append(plan)
         for key, literal in self.revealed.items():
-            ap_plans = [
-                p
-                for p in self.all_plans
-                if is_ap_plan(p)
-                and isinstance(p.trigger.literal, Literal)
-                and goal_key(p.trigger.literal) == key
-            ]
+            ap_plans = ap_plans_of.get(key, [])
             if any(_general_test_plan(p) for p in ap_plans):
                 continue
             args = tuple(Var(f"A{i + 1}") for i in range(literal.arity))

@@ -152,7 +152,7 @@ class GoalBuilder:
         self.runtime = runtime
         taken: set[str] = set()
         for goal_plan in plans:
-            taken.update(var_names(goal_plan.plan))
+            taken.update(_head_vars(goal_plan.plan))
         self.fresh = FreshNames(taken)
         self.entry = self._entry_vars()
         self.tail = Var(self.fresh.new("Annots")) if forward else None
@@ -210,7 +210,7 @@ class GoalBuilder:
                 if isinstance(arg, Var) and not arg.is_anonymous:
                     mapping[arg.name] = self.entry[position]
         reserved = {v.name for v in self.entry} | ({self.tail.name} if self.tail else set())
-        for name in var_names(goal_plan.plan):
+        for name in _head_vars(goal_plan.plan):
             if name not in mapping and name in reserved:
                 mapping[name] = Var(self.fresh.new(name))
         renamed = map_vars(strip_ap(trigger), lambda v: mapping.get(v.name, v))
@@ -498,6 +498,14 @@ class UnsupportedAnnotation(Exception):
 
 
 # ---------------------------------------------------------------- helpers
+
+
+def _head_vars(plan: Plan) -> list[str]:
+    """Variables of a plan's trigger and context: the only parts generated plans copy."""
+    names = var_names(plan.trigger)
+    if plan.context is not None:
+        names += [n for n in var_names(plan.context) if n not in names]
+    return names
 
 
 def _general_args(literal: Literal) -> bool:
