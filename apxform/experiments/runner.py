@@ -34,6 +34,10 @@ from apxform.interpreter.project import build_mas
 from apxform.mavlink.kinematics import Copter, Limits
 
 BACKENDS = ("inprocess", "mavlink")
+MAX_ROUNDS = 2_000_000
+"""Rounds of reasoning cycles after which a mission is a runaway (a thesis mission
+takes under 10^4): agents that loop without letting time pass raise ``RunawayError``
+instead of hanging the study."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -173,7 +177,7 @@ def run_mission(
 
     specs = mission_agents(scenario, row, agents_directory)
     mas = build_mas(specs, clock=VirtualClock(), env=env, transport=env.transport, output=output)
-    reason = mas.run()
+    reason = mas.run(max_cycles=MAX_ROUNDS)
     outcome = env.world.outcome()
     if reason == "stopMAS":
         ended = "time limit" if env.mission_time() >= env.end.limit_ms else "everyone home"
