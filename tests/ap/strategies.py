@@ -305,11 +305,11 @@ def cases(draw, annotation: str = "beliefs", ap: bool = True) -> Case:
         # a deliberation reveals each literal at most once per plan; a failure adds one more
         goal.duration = 2 * (literals * ap_duration + longest) + 10
     lines = ["r(1).", "r(2).", "near(X) :- r(X) & X < 3.", ""]
-    steps = draw(st.lists(st.sampled_from(("!", "!!", "send")), max_size=3))
+    steps = draw(st.lists(st.sampled_from(("!", "!!", "send")), min_size=1, max_size=4))
     sender_steps: list[str] = []
     sender_starts: list[str] = []
     initial = ""
-    if draw(st.booleans()) or not steps:
+    if draw(st.integers(0, 3)) > 0:
         initial = f"!{_call(draw, goals[0], [])}."
     for slot, kind in enumerate(steps, start=1):
         target = draw(st.sampled_from([goals[0], *goals]))
