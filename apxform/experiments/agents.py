@@ -24,14 +24,19 @@ from apxform.syntax.errors import DiagnosticError, error
 from apxform.syntax.parser import parse_program
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[2] / "examples" / "sar"
-"""Where the agents live in a source checkout (an installed wheel does not ship them)."""
+"""Where the agents live in a source checkout."""
+PACKAGED_DIR = Path(__file__).resolve().parents[1] / "examples" / "sar"
+"""Where an installed wheel ships them (``pyproject.toml`` force-includes ``examples/sar``)."""
 
 
 def agents_dir(override: str | os.PathLike[str] | None = None) -> Path:
     """The directory holding the SAR agents and ``.mas2j`` files: ``override``, else the
-    source checkout's ``examples/sar``, else ``examples/sar`` below the working directory."""
+    source checkout's ``examples/sar``, else the copy shipped in the wheel, else
+    ``examples/sar`` below the working directory."""
     candidates = (
-        [Path(override)] if override is not None else [EXAMPLES_DIR, Path("examples", "sar")]
+        [Path(override)]
+        if override is not None
+        else [EXAMPLES_DIR, PACKAGED_DIR, Path("examples", "sar")]
     )
     for path in candidates:
         if (path / "scenario1.mas2j").is_file():
