@@ -13,8 +13,8 @@ import os
 import re
 import sys
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import click
 
@@ -52,16 +52,14 @@ class UsageProblem(Exception):
     """A mistake in the command line or input that ends the run with status 2."""
 
 
-@dataclass(frozen=True, slots=True)
-class Job:
+class Job(NamedTuple):
     """One input and where its output goes (``None``: stdout)."""
 
     source: str  # path, or "-" for stdin
     destination: str | None
 
 
-@dataclass(frozen=True, slots=True)
-class Output:
+class Output(NamedTuple):
     job: Job
     text: str
 
@@ -126,8 +124,7 @@ def transform(**params: object) -> None:
     sys.exit(status)
 
 
-@dataclass(frozen=True, slots=True)
-class Request:
+class Request(NamedTuple):
     """The command line, one field per option."""
 
     files: tuple[str, ...]

@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import gc
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from apxform.directives.options import CHOICES, InvalidOptions, Options
 from apxform.directives.posts import EntryAnnots, goal_key, rewrite_goal_posts, rewrite_initial_goal
@@ -73,8 +74,7 @@ class RewriteResult:
     provenance: tuple[int | None, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
-class _Goal:
+class _Goal(NamedTuple):
     """An AP goal: its plans as goal plans, the input plans they come from, and for a
     belief event the plan that turns the event into the goal."""
 
@@ -99,8 +99,7 @@ def _group_key(plan: Plan) -> tuple | None:
     return None
 
 
-@dataclass(slots=True)
-class _Scope:
+class _Scope(NamedTuple):
     options: Options
     items: list[Item]
     span: Span | None

@@ -8,7 +8,7 @@ every belief literal of its context an AP literal of lifetime ``T``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from apxform.directives.terms import conjuncts, is_ap_annotation, strip_ap, walk_term
 from apxform.syntax.ast import BinOp, Literal, Number, Plan, Span, Term, UnOp
@@ -26,8 +26,7 @@ class SelectError(Exception):
         self.span = span
 
 
-@dataclass(frozen=True, slots=True)
-class APLiteral:
+class APLiteral(NamedTuple):
     """One AP literal of a plan context.
 
     ``literal`` is the literal as queried: without its ``ap`` annotation.

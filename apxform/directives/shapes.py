@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from apxform.directives.options import Options
 from apxform.directives.select import APLiteral
@@ -65,8 +65,7 @@ def label_atom(index: int) -> Literal:
     return Literal(f"l_{index}")
 
 
-@dataclass(frozen=True, slots=True)
-class GoalPlan:
+class GoalPlan(NamedTuple):
     """A user plan of an AP goal: its position in the input's plan order and its AP literals."""
 
     index: int
@@ -74,17 +73,18 @@ class GoalPlan:
     ap: tuple[APLiteral, ...]
 
 
-@dataclass(slots=True)
 class GoalShape:
     """What one goal becomes: plans at the goal's first plan, plans for the common tail."""
 
-    plans: list[tuple[Plan, int | None]] = field(default_factory=list)
-    tail: list[Plan] = field(default_factory=list)
-    needs: set[str] = field(default_factory=set)
+    __slots__ = ("needs", "plans", "tail")
+
+    def __init__(self) -> None:
+        self.plans: list[tuple[Plan, int | None]] = []
+        self.tail: list[Plan] = []
+        self.needs: set[str] = set()
 
 
-@dataclass(frozen=True, slots=True)
-class _Reveal:
+class _Reveal(NamedTuple):
     """One reveal step, already instantiated for the entry variables."""
 
     literal: Literal  # without ap annotation
@@ -99,8 +99,7 @@ class _Reveal:
     duplicate: bool = False
 
 
-@dataclass(frozen=True, slots=True)
-class _Instance:
+class _Instance(NamedTuple):
     """A user plan seen from the generated plans.
 
     ``mapping`` renames its variables (to the entry variables for a general
@@ -572,7 +571,7 @@ def _dedup_grouped(reveals: list[_Reveal]) -> list[_Reveal]:
             for k in kept
             if _may_equal(k.key, reveal.key)
         )
-        kept.append(dataclasses.replace(reveal, repeats=repeats))
+        kept.append(reveal._replace(repeats=repeats))
     return kept
 
 
@@ -585,14 +584,14 @@ def _dedup_within(reveals: list[_Reveal], dynamic: bool = True) -> list[_Reveal]
     kept: list[_Reveal] = []
     for reveal in reveals:
         if any(k.key == reveal.key for k in kept if not k.duplicate):
-            kept.append(dataclasses.replace(reveal, duplicate=True))
+            kept.append(reveal._replace(duplicate=True))
             continue
         repeats = tuple(
             (k.key, None)
             for k in kept
             if dynamic and not k.duplicate and _may_equal(k.key, reveal.key)
         )
-        kept.append(dataclasses.replace(reveal, repeats=repeats))
+        kept.append(reveal._replace(repeats=repeats))
     return kept
 
 
