@@ -18,6 +18,7 @@ of :mod:`apxform.directives.shapes` instead.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterator
 
 from apxform.directives.terms import relit, with_annots
 from apxform.syntax.ast import (
@@ -91,6 +92,41 @@ def rewrite_goal_posts(node, entry: EntryAnnots):
     if isinstance(node, (Rule, Trigger)):
         return node
     return node
+
+
+def goal_posts(node: object) -> Iterator[Literal]:
+    """The literals of every ``!g``/``!!g`` in a body, plan terms included."""
+    kind = type(node)
+    if kind is Body:
+        for formula in node.formulas:
+            yield from goal_posts(formula)
+    elif kind is BodyLiteral:
+        term = node.term
+        if node.op in ("!", "!!") and type(term) is Literal:
+            yield term
+        elif type(term) is Literal and term.args:
+            for arg in term.args:
+                yield from goal_posts(arg)
+    elif kind is If:
+        for _, body in node.branches:
+            yield from goal_posts(body)
+        if node.else_body is not None:
+            yield from goal_posts(node.else_body)
+    elif kind is While or kind is For:
+        yield from goal_posts(node.body)
+    elif kind is Fork:
+        for body in node.branches:
+            yield from goal_posts(body)
+    elif kind is Plan:
+        yield from goal_posts(node.body)
+        for plan in node.subplans or ():
+            yield from goal_posts(plan)
+    elif kind is Literal:
+        for arg in node.args:
+            yield from goal_posts(arg)
+    elif kind is ListTerm:
+        for item in node.items:
+            yield from goal_posts(item)
 
 
 def rewrite_initial_goal(goal: InitialGoal, entry: EntryAnnots) -> InitialGoal:

@@ -20,7 +20,13 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 from apxform.directives.options import CHOICES, InvalidOptions, Options
-from apxform.directives.posts import EntryAnnots, goal_key, rewrite_goal_posts, rewrite_initial_goal
+from apxform.directives.posts import (
+    EntryAnnots,
+    goal_key,
+    goal_posts,
+    rewrite_goal_posts,
+    rewrite_initial_goal,
+)
 from apxform.directives.runtime import RUNTIMES, common_items
 from apxform.directives.select import (
     APLiteral,
@@ -35,7 +41,7 @@ from apxform.directives.shapes import (
     UnsupportedAnnotation,
     entry_annotations,
 )
-from apxform.directives.terms import map_vars, walk_term, with_annots
+from apxform.directives.terms import map_vars, with_annots
 from apxform.syntax.ast import (
     BinOp,
     Body,
@@ -481,14 +487,9 @@ class _Rewrite:
                 names = {_annotation_name(a) for a in literal.annots}
                 if literal.annots_tail is not None or "source" in names or names - _FAILURE_ANNOTS:
                     found.add(goal_key(literal))
-            for node in walk_term(plan.body):
-                if (
-                    isinstance(node, BodyLiteral)
-                    and node.op in ("!", "!!")
-                    and isinstance(node.term, Literal)
-                    and (node.term.annots or node.term.annots_tail is not None)
-                ):
-                    found.add(goal_key(node.term))
+            for post in goal_posts(plan.body):
+                if post.annots or post.annots_tail is not None:
+                    found.add(goal_key(post))
         for item in _all_items(self.program.items):
             if isinstance(item, InitialGoal) and item.literal.annots:
                 found.add(goal_key(item.literal))

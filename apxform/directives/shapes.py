@@ -150,8 +150,11 @@ class GoalBuilder:
         self.forward = forward
         self.runtime = runtime
         taken: set[str] = set()
+        heads: dict[int, list[str]] = {}
+        self._heads = heads
         for goal_plan in plans:
-            taken.update(_head_vars(goal_plan.plan))
+            heads[goal_plan.index] = _head_vars(goal_plan.plan)
+            taken.update(heads[goal_plan.index])
         self.fresh = FreshNames(taken)
         self.entry = self._entry_vars()
         self.tail = Var(self.fresh.new("Annots")) if forward else None
@@ -209,7 +212,7 @@ class GoalBuilder:
                 if isinstance(arg, Var) and not arg.is_anonymous:
                     mapping[arg.name] = self.entry[position]
         reserved = {v.name for v in self.entry} | ({self.tail.name} if self.tail else set())
-        for name in _head_vars(goal_plan.plan):
+        for name in self._heads[goal_plan.index]:
             if name not in mapping and name in reserved:
                 mapping[name] = Var(self.fresh.new(name))
         renamed = map_vars(strip_ap(trigger), lambda v: mapping.get(v.name, v))
