@@ -75,24 +75,26 @@ def find_ap_literals(
     """The AP literals of ``plan``'s context, in order of appearance."""
     if plan.context is None:
         return []
-    testable = _testable_conjuncts(plan.context)
     if annotation == "plans":
         lifetime = plan_lifetime(plan)
         if lifetime is None:
             return []
-        return [
-            APLiteral(strip_ap(found), lifetime, testable.get(id(found)), found.span)
-            for found in _belief_literals(plan.context, rule_heads)
-        ]
-    result = []
-    for sub in walk_term(plan.context):
-        if not isinstance(sub, Literal):
-            continue
-        marks = [a for a in sub.annots if is_ap_annotation(a)]
-        if marks:
-            lifetime = lifetime_of(marks[0])  # type: ignore[arg-type]
-            result.append(APLiteral(strip_ap(sub), lifetime, testable.get(id(sub)), sub.span))
-    return result
+        found = _belief_literals(plan.context, rule_heads)
+        marked = [(literal, lifetime) for literal in found]
+    else:
+        marked = []
+        for sub in walk_term(plan.context):
+            if type(sub) is Literal and sub.annots:
+                marks = [a for a in sub.annots if is_ap_annotation(a)]
+                if marks:
+                    marked.append((sub, lifetime_of(marks[0])))  # type: ignore[arg-type]
+    if not marked:
+        return []
+    testable = _testable_conjuncts(plan.context)
+    return [
+        APLiteral(strip_ap(literal), lifetime, testable.get(id(literal)), literal.span)
+        for literal, lifetime in marked
+    ]
 
 
 def _testable_conjuncts(context: Term) -> dict[int, Term]:
