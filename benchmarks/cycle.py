@@ -10,6 +10,9 @@ Three programs (plan executions per second, higher is better):
 
 python-agentspeak is measured in the same run when it is installed
 (``pip install agentspeak``); the ratio column is apxform / python-agentspeak.
+Times are the CPU time of this process (``time.process_time``), best of
+``--repeat`` runs taken alternately: on a shared, loaded machine wall time
+mostly measures how long the process waited for a CPU.
 ``--memory`` runs (a) at 10^5 and 10^6 iterations in subprocesses and prints
 the peak resident memory of each (constant memory means TRO works).
 """
@@ -31,20 +34,20 @@ PROGRAMS = {
 
 
 def run_apxform(src: str) -> float:
-    """Seconds to run ``src`` to completion on the apxform interpreter."""
+    """CPU seconds to run ``src`` to completion on the apxform interpreter."""
     from apxform.interpreter.mas import Mas
     from apxform.syntax.parser import parse_program
 
     program = parse_program(src)
     mas = Mas(output=lambda a, t: None)
     mas.add_agent("ag", program)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     mas.run()
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 
 
 def run_agentspeak(src: str) -> float | None:
-    """Seconds for python-agentspeak, or None when it is not installed."""
+    """CPU seconds for python-agentspeak, or None when it is not installed."""
     try:
         import agentspeak.runtime
         import agentspeak.stdlib
@@ -61,9 +64,9 @@ def run_agentspeak(src: str) -> float | None:
         with open(path) as source:
             env.build_agent(source, agentspeak.stdlib.actions)
         sys.stdout = io.StringIO()
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         env.run()
-        return time.perf_counter() - t0
+        return time.process_time() - t0
     finally:
         sys.stdout = stdout
         os.unlink(path)
@@ -95,9 +98,13 @@ def main() -> None:
     for name, template in PROGRAMS.items():
         src = template.replace("{L}", str(args.n))
         # best of several alternating runs: the machine may be shared
-        ours_t = min(run_apxform(src) for _ in range(args.repeat))
-        times = [run_agentspeak(src) for _ in range(args.repeat)]
-        theirs_t = min(times) if times[0] is not None else None
+        ours_times: list[float] = []
+        times: list[float | None] = []
+        for _ in range(args.repeat):
+            ours_times.append(run_apxform(src))
+            times.append(run_agentspeak(src))
+        ours_t = min(ours_times)
+        theirs_t = min(t for t in times if t is not None) if times[0] is not None else None
         ours = args.n / ours_t
         theirs = args.n / theirs_t if theirs_t else None
         ratio = f"{ours / theirs:6.2f}x" if theirs else "    n/a"

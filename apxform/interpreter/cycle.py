@@ -227,6 +227,9 @@ class SubGoalResult:
     annots: tuple[Term, ...] = ()
 
 
+NO_RELEVANT = NoOption("no_relevant")
+NO_APPLICABLE = NoOption("no_applicable")
+
 Selection = Option | NoOption | Generator[SubGoal, SubGoalResult, "Option | NoOption"]
 
 
@@ -263,7 +266,13 @@ class OptionSelection:
             arg_vars = plan.arg_vars
             if arg_vars is not None and type(lit) is Struct:
                 # trigger of distinct plain variables, no annotations: relevant by construction
-                b = dict(zip(arg_vars, lit.args))
+                n = len(arg_vars)
+                if n == 0:
+                    b = {}
+                elif n == 1:
+                    b = {arg_vars[0]: lit.args[0]}
+                else:
+                    b = dict(zip(arg_vars, lit.args))
             else:
                 b = {}
                 if not unify(plan.pattern, lit, b, []):
@@ -281,7 +290,7 @@ class OptionSelection:
             except (IAError, EvalError):
                 # Jason: an error while evaluating a context makes the plan not applicable
                 continue
-        return NoOption("no_applicable" if relevant else "no_relevant")
+        return NO_APPLICABLE if relevant else NO_RELEVANT
 
 
 # ---------------------------------------------------------------- the agent
@@ -351,6 +360,14 @@ class Agent:
                     args.append(a)
                     continue
                 if ta is Expr:
+                    x = a.left
+                    if type(x) is Var:
+                        x = b.get(x, x)
+                    y = a.right
+                    if type(x) is float and type(y) is float and a.op == "+":
+                        # ``N + 1``, the commonest argument expression: no generic evaluation
+                        args.append(x + y)
+                        continue
                     try:
                         args.append(evaluate(a, b))
                         continue
@@ -501,10 +518,17 @@ class Agent:
     def select_option(self, event: Event) -> Selection:
         """Relevant and applicable plans: the replaceable step (:class:`OptionSelection`)."""
         lit = event.literal
+        selection = self.selection
         if lit.__class__ is Struct and lit.functor == "kqml_received" and event.type == "achieve":
-            return self.selection.first_applicable(
+            return selection.first_applicable(
                 self, event, self.builtin_pl.candidates(event.op, event.type, event.literal))
-        return self.selection.select(self, event)
+        if selection.__class__ is OptionSelection:
+            # Jason's own selection: one library lookup, nothing to choose from is decided here
+            plans = self.pl.candidates(event.op, event.type, lit)
+            if not plans:
+                return NO_RELEVANT
+            return selection.first_applicable(self, event, plans)
+        return selection.select(self, event)
 
     def _apply_selection(self, event: Event, selection: Selection) -> None:
         if type(selection) is Option:
@@ -573,9 +597,16 @@ class Agent:
             im = self._new_im(event, option)
         intn = event.intention
         if intn is None:
+            # a new intention of one intended means (push and _after_push, unrolled: the
+            # commonest case of ``!!g`` and of every external event)
             intn = Intention()
-            intn.push(im)
-            self._after_push(intn, im)
+            intn.stack.append(im)
+            if im.plan.atomic:
+                intn.atomic = 1
+            if self.pl.has_meta_plans and im.op == "+" and im.type == "achieve":
+                self._meta_event(im.trigger_literal(), "executing")
+            intn.queued = True
+            self.intentions.append(intn)
             return
         if event.type == "achieve" and event.op == "+" and intn.stack:
             top = intn.stack[-1]
@@ -714,7 +745,9 @@ class Agent:
                 return
             if top.fork is not None:
                 return
-            intn.pop()
+            stack.pop()
+            if top.plan.atomic:
+                intn.atomic -= 1
             if self.pl.has_meta_plans and top.op == "+" and top.type == "achieve":
                 lit = top.trigger_literal()
                 self._meta_event(lit, "achieved")
@@ -750,7 +783,9 @@ class Agent:
     def finish_intention(self, intn: Intention) -> None:
         """An intention with nothing left."""
         intn.alive = False
-        self._remove_running(intn)
+        if intn.queued:
+            intn.queued = False
+            self.intentions.remove(intn)
         parent = intn.fork_parent
         if parent is not None and parent.alive:
             self._branch_finished(parent, intn)
@@ -861,6 +896,14 @@ class Agent:
 
 _SOURCE_SELF = Struct("source", (Struct("self"),))
 _SELF_ANNOTS = (_SOURCE_SELF,)
+
+
+def constant_literal(t: Term) -> Struct | None:
+    """What :meth:`Agent.prepare` makes of ``t`` whatever the bindings, when that is fixed:
+    a ground literal without annotations gets only ``source(self)``."""
+    if type(t) is Struct and t.ground and not t.annots and t.atail is None:
+        return Struct(t.functor, t.args, _SELF_ANNOTS, t.neg, t.ns)
+    return None
 
 
 def _is_ap(a: Term) -> bool:

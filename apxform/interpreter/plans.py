@@ -139,6 +139,8 @@ class PlanLibrary:
         if type(lit) is not Struct:
             return [p for p in self.plans if p.op == op and p.type == type_]
         specific = self._index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args)))
+        if not self._var_plans:
+            return specific or _EMPTY
         var_plans = self._var_plans.get((op, type_))
         if not var_plans:
             return specific or _EMPTY
@@ -148,10 +150,11 @@ class PlanLibrary:
 
     def has_candidates(self, op: str, type_: str, lit: Term) -> bool:
         """True when some plan may be relevant (Jason's hasCandidatePlan)."""
-        key = trigger_key(op, type_, lit)
-        if key is None:
+        if type(lit) is not Struct:
             return any(p.op == op and p.type == type_ for p in self.plans)
-        return bool(self._index.get(key)) or bool(self._var_plans.get((op, type_)))
+        if self._index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args))):
+            return True
+        return bool(self._var_plans) and bool(self._var_plans.get((op, type_)))
 
 
 def _order(p: Plan) -> int:

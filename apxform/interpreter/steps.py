@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from apxform.interpreter.cycle import Agent, Event, IntendedMeans, Intention
+from apxform.interpreter.cycle import Agent, Event, IntendedMeans, Intention, constant_literal
 from apxform.interpreter.plans import Node
 from apxform.interpreter.solve import IAContext, first_solution, rename, solve
 from apxform.interpreter.terms import Struct, Term, format_term
@@ -32,25 +32,36 @@ class Step:
         ag.fail(intn, error, msg, extra, body=apply(self.term, im.unif), span=self.span)
 
 
-class Achieve(Step):
+class GoalStep(Step):
+    """A step posting a goal: ``ready`` is the prepared literal when it never changes
+    (a ground goal without annotations, such as ``!count``), built once at load time."""
+
+    __slots__ = ("ready",)
+
+    def __init__(self, term: Term, span: Any = None) -> None:
+        super().__init__(term, span)
+        self.ready = constant_literal(term)
+
+
+class Achieve(GoalStep):
     """``!g``: post an internal goal event; the intention waits for it."""
 
     __slots__ = ()
 
     def run(self, ag: Agent, intn: Intention, im: IntendedMeans, node: Node) -> None:
-        lit = ag.prepare(self.term, im.unif)
+        lit = self.ready or ag.prepare(self.term, im.unif)
         im.waiting = lit
         intn.wait = "event"
         ag.add_event(Event("+", "achieve", lit, intn))
 
 
-class Spawn(Step):
+class Spawn(GoalStep):
     """``!!g``: post an external goal event; the intention goes on."""
 
     __slots__ = ()
 
     def run(self, ag: Agent, intn: Intention, im: IntendedMeans, node: Node) -> None:
-        ag.add_event(Event("+", "achieve", ag.prepare(self.term, im.unif), None))
+        ag.add_event(Event("+", "achieve", self.ready or ag.prepare(self.term, im.unif), None))
 
 
 class Test(Step):
@@ -363,5 +374,5 @@ class VarFormula(Step):
 
 
 __all__ = ["Achieve", "Action", "AddBelief", "AddPlan", "Constraint", "DelAddBelief", "DelBelief",
-           "For", "Fork", "If", "InternalAction", "LoopFrame", "Spawn", "Step", "Test", "VarFormula",
+           "For", "Fork", "GoalStep", "If", "InternalAction", "LoopFrame", "Spawn", "Step", "Test", "VarFormula",
            "While", "delete_belief", "rename"]
