@@ -75,6 +75,8 @@ def rewrite_goal_posts(node, entry: EntryAnnots):
         branches = tuple(rewrite_goal_posts(b, entry) for b in node.branches)
         return node if _same(branches, node.branches) else Fork(node.op, branches)
     if isinstance(node, Plan):
+        if not any(goal_key(post) in entry for post in goal_posts(node)):
+            return node  # the common case, found without rebuilding anything
         body = rewrite_goal_posts(node.body, entry)
         subplans = node.subplans
         if subplans is not None:
