@@ -25,32 +25,155 @@ Agent components (``Item``)
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from bisect import bisect_right
+from dataclasses import FrozenInstanceError, dataclass, field
+from itertools import accumulate
 from typing import Literal as TypingLiteral
 from typing import TypeAlias
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
-    """Where a node came from: half-open character offsets plus 1-based line/column."""
+class SourceLines:
+    """The file name and line table of one parsed text, shared by all spans into it.
 
-    file: str
+    The table of line starts is built on the first question about a line, so a
+    parse that nobody asks about lines never pays for it.
+    """
+
+    __slots__ = ("_starts", "_text", "file")
+
+    def __init__(self, file: str, text: str) -> None:
+        self.file = file
+        self._text = text
+        self._starts: list[int] | None = None
+
+    def position(self, offset: int) -> tuple[int, int]:
+        """1-based (line, column) of a character offset."""
+        starts = self._starts
+        if starts is None:
+            starts = self._starts = list(
+                accumulate((len(line) + 1 for line in self._text.split("\n")), initial=0))
+        line = bisect_right(starts, offset)
+        return line, offset - starts[line - 1] + 1
+
+
+class _Given:
+    """Line and column given explicitly to ``Span(...)`` (spans not made by the parser)."""
+
+    __slots__ = ("column", "end_column", "end_line", "file", "line")
+
+    def __init__(self, file: str, line: int, column: int, end_line: int, end_column: int) -> None:
+        self.file = file
+        self.line = line
+        self.column = column
+        self.end_line = end_line
+        self.end_column = end_column
+
+
+class Span:
+    """Where a node came from: half-open character offsets plus 1-based line/column.
+
+    Frozen, with ``__slots__``. A parsed span holds only a reference to its
+    text's :class:`SourceLines`, its start offset and its length (a parse makes
+    one per node: they were half of the AST's memory as seven-field records);
+    ``file``, ``end``, ``line``, ``column``, ``end_line`` and ``end_column``
+    are computed on access. ``Span(file, start, end, line, column, end_line,
+    end_column)`` still builds one from explicit values. Equality is on
+    ``(file, start, end)``.
+    """
+
+    __slots__ = ("_size", "_where", "start")
+
+    _where: SourceLines | _Given
     start: int
-    end: int
-    line: int
-    column: int
-    end_line: int
-    end_column: int
+    _size: int
+
+    def __init__(self, file: str, start: int, end: int, line: int, column: int,
+                 end_line: int, end_column: int) -> None:
+        set_slot = object.__setattr__
+        set_slot(self, "_where", _Given(file, line, column, end_line, end_column))
+        set_slot(self, "start", start)
+        set_slot(self, "_size", end - start)
+
+    @classmethod
+    def in_text(cls, lines: SourceLines, start: int, end: int) -> Span:
+        """A span of ``[start, end)`` in the text ``lines`` describes."""
+        span = object.__new__(cls)
+        _set_where(span, lines)
+        _set_start(span, start)
+        _set_size(span, end - start)
+        return span
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise FrozenInstanceError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise FrozenInstanceError(f"cannot delete field {name!r}")
+
+    def __reduce__(self) -> tuple:
+        return (Span, (self.file, self.start, self.end, self.line, self.column,
+                       self.end_line, self.end_column))
+
+    @property
+    def file(self) -> str:
+        return self._where.file
+
+    @property
+    def end(self) -> int:
+        return self.start + self._size
+
+    def _first(self) -> tuple[int, int]:
+        where = self._where
+        return (where.line, where.column) if type(where) is _Given else where.position(self.start)
+
+    def _last(self) -> tuple[int, int]:
+        where = self._where
+        if type(where) is _Given:
+            return where.end_line, where.end_column
+        return where.position(self.end)
+
+    @property
+    def line(self) -> int:
+        return self._first()[0]
+
+    @property
+    def column(self) -> int:
+        return self._first()[1]
+
+    @property
+    def end_line(self) -> int:
+        return self._last()[0]
+
+    @property
+    def end_column(self) -> int:
+        return self._last()[1]
+
+    def _key(self) -> tuple[str, int, int]:
+        return (self._where.file, self.start, self.start + self._size)
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not Span:
+            return NotImplemented
+        return self._key() == other._key()
+
+    def __hash__(self) -> int:
+        return hash(self._key())
+
+    def __repr__(self) -> str:
+        return (f"Span(file={self.file!r}, start={self.start}, end={self.end}, "
+                f"line={self.line}, column={self.column}, end_line={self.end_line}, "
+                f"end_column={self.end_column})")
 
     def __str__(self) -> str:
         return f"{self.file}:{self.line}:{self.column}"
 
 
-def _span() -> Span | None:
-    return field(default=None, compare=False, repr=False, kw_only=True)
+_set_where = Span._where.__set__  # type: ignore[attr-defined]
+_set_start = Span.start.__set__  # type: ignore[attr-defined]
+_set_size = Span._size.__set__  # type: ignore[attr-defined]
 
 
 # ---------------------------------------------------------------- terms
+# every node's ``span`` field is keyword-only and ignored by ``==``, ``hash`` and ``repr``
 
 
 @dataclass(frozen=True, slots=True)
@@ -76,7 +199,7 @@ class Literal:
     namespace: str | None = None
     annots_tail: Term | None = None
     quoted: bool = False
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
     @property
     def arity(self) -> int:
@@ -99,7 +222,7 @@ class Var:
     name: str
     annots: tuple[Term, ...] = ()
     annots_tail: Term | None = None
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
     @property
     def is_anonymous(self) -> bool:
@@ -111,7 +234,7 @@ class Number:
     """A number. Jason numbers are doubles; integral source literals are kept as ``int``."""
 
     value: int | float
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -119,7 +242,7 @@ class String:
     """A string; ``value`` is the text after unescaping (``\\"`` and ``\\n`` only, as Jason)."""
 
     value: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,7 +251,7 @@ class ListTerm:
 
     items: tuple[Term, ...] = ()
     tail: Term | None = None
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 BinOperator: TypeAlias = TypingLiteral[
@@ -144,7 +267,7 @@ class BinOp:
     op: str
     left: Term
     right: Term
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -153,7 +276,7 @@ class UnOp:
 
     op: str
     operand: Term
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 # ---------------------------------------------------------------- plans and bodies
@@ -169,7 +292,7 @@ class Trigger:
     op: str
     type: str
     literal: Literal | Var
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 BodyOp: TypeAlias = TypingLiteral["!", "!!", "?", "+", "+<", "+>", "++", "-", "--", "-+", ""]
@@ -182,7 +305,7 @@ class BodyLiteral:
 
     op: str
     term: Term
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -190,7 +313,7 @@ class Body:
     """A sequence of body formulas (a plan body, a block, or a ``( ... )`` group)."""
 
     formulas: tuple[BodyFormula, ...] = ()
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -199,21 +322,21 @@ class If:
 
     branches: tuple[tuple[Term, Body], ...]
     else_body: Body | None = None
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
 class While:
     condition: Term
     body: Body
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
 class For:
     condition: Term
     body: Body
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -222,7 +345,7 @@ class Fork:
 
     op: str
     branches: tuple[Body, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -241,7 +364,7 @@ class Plan:
     label: Literal | Var | None = None
     goal_condition: Term | None = None
     subplans: tuple[Plan, ...] | None = None
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -250,7 +373,7 @@ class Rule:
 
     head: Literal
     body: Term
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 # ---------------------------------------------------------------- agent components
@@ -261,7 +384,7 @@ class Belief:
     """An initial belief ``b(1)[a].``"""
 
     literal: Literal
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -270,7 +393,7 @@ class InitialGoal:
 
     literal: Literal
     op: str = "!"
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -284,7 +407,7 @@ class Directive:
     name: str
     args: tuple[Term, ...] = ()
     included: Program | None = field(default=None, compare=False, repr=False)
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)
@@ -294,7 +417,7 @@ class DirectiveBlock:
     name: str
     args: tuple[Term, ...]
     items: tuple[Item, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True, slots=True)

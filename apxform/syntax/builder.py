@@ -1,7 +1,7 @@
 """Build AST nodes during the LALR parse: one method per grammar rule (or alias).
 
 Each method receives the values of the rule's symbols: tokens as
-``(terminal, text, offset, line, column)`` tuples, and the values built for
+``(terminal, text, offset)`` tuples, and the values built for
 nonterminals. Expressions arrive flat (``_Seq``) and get Jason's precedence
 here (:meth:`Builder.expr`).
 """
@@ -9,8 +9,6 @@ here (:meth:`Builder.expr`).
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
-from dataclasses import fields
 from sys import intern
 
 from apxform.syntax.ast import (
@@ -29,6 +27,7 @@ from apxform.syntax.ast import (
     Number,
     Plan,
     Rule,
+    SourceLines,
     Span,
     String,
     Trigger,
@@ -41,29 +40,7 @@ from apxform.syntax.precedence import BINARY, NOT, OR, REL, RIGHT
 __all__ = ["BuildError", "Builder", "make_span"]
 
 
-def _span_maker() -> Callable[[str, int, int, int, int, int, int], Span]:
-    """A ``Span`` constructor that skips the frozen-dataclass ``__init__`` (twice as fast;
-    a parse makes one span per node)."""
-    new = object.__new__
-    set_file, set_start, set_end, set_line, set_column, set_end_line, set_end_column = (
-        Span.__dict__[f.name].__set__ for f in fields(Span))
-
-    def make(file: str, start: int, end: int, line: int, column: int, end_line: int,
-             end_column: int) -> Span:
-        span = new(Span)
-        set_file(span, file)
-        set_start(span, start)
-        set_end(span, end)
-        set_line(span, line)
-        set_column(span, column)
-        set_end_line(span, end_line)
-        set_end_column(span, end_column)
-        return span
-
-    return make
-
-
-make_span = _span_maker()
+make_span = Span.in_text
 
 _TRIGGER_TYPES = {"!": "achieve", "?": "test"}
 _ESCAPE = re.compile(r"\\(.)")
@@ -153,23 +130,26 @@ class Builder:
     def __init__(self) -> None:
         self.file = "<string>"
         self.text = ""
+        self.lines = SourceLines(self.file, self.text)
+
+    def start_text(self, file: str, text: str) -> None:
+        """Get ready to build the nodes of ``text`` (from ``file``)."""
+        self.file = file
+        self.text = text
+        self.lines = SourceLines(file, text)
 
     # ------------------------------------------------------------ spans
 
     def span(self, first: object, last: object) -> Span:
         """From the start of ``first`` to the end of ``last`` (tokens or nodes)."""
-        if type(first) is tuple:
-            start, line, column = first[2], first[3], first[4]
-        else:
-            s = first.span  # type: ignore[attr-defined]
-            start, line, column = s.start, s.line, s.column
+        if first is last and type(first) is not tuple:
+            return first.span  # type: ignore[attr-defined]
+        start = first[2] if type(first) is tuple else first.span.start  # type: ignore[attr-defined]
         if type(last) is tuple:
-            n = len(last[1])
-            end, end_line, end_column = last[2] + n, last[3], last[4] + n
+            end = last[2] + len(last[1])
         else:
-            s = last.span  # type: ignore[attr-defined]
-            end, end_line, end_column = s.end, s.end_line, s.end_column
-        return make_span(self.file, start, end, line, column, end_line, end_column)
+            end = last.span.end  # type: ignore[attr-defined]
+        return make_span(self.lines, start, end)
 
     # ------------------------------------------------------------ program
 
@@ -482,9 +462,7 @@ class Builder:
     def atom(self, c: list) -> Literal:
         tok = c[0]
         functor, quoted = _atom_text(tok)
-        start, line, column = tok[2], tok[3], tok[4]
-        n = len(tok[1])
-        span = make_span(self.file, start, start + n, line, column, line, column + n)
+        span = make_span(self.lines, tok[2], tok[2] + len(tok[1]))
         return Literal(functor, quoted=quoted, span=span) if quoted else Literal(functor, span=span)
 
     def structure(self, c: list) -> Literal:
@@ -494,10 +472,7 @@ class Builder:
 
     def plain_var(self, c: list) -> Var:
         tok = c[0]
-        start, line, column = tok[2], tok[3], tok[4]
-        n = len(tok[1])
-        return Var(intern(tok[1]),
-                   span=make_span(self.file, start, start + n, line, column, line, column + n))
+        return Var(intern(tok[1]), span=make_span(self.lines, tok[2], tok[2] + len(tok[1])))
 
     def args(self, c: list) -> _Args:
         return _Args(tuple(c[1]), self.span(c[0], c[2]))

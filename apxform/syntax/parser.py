@@ -22,7 +22,7 @@ import threading
 from collections.abc import Callable, Sequence
 
 from apxform.syntax import ast
-from apxform.syntax.ast import Body, Plan, Program, Span, Trigger
+from apxform.syntax.ast import Body, Plan, Program, SourceLines, Span, Trigger
 from apxform.syntax.builder import Builder, BuildError
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error
 from apxform.syntax.tables import Tables, grammar_text, load_tables
@@ -83,8 +83,6 @@ class _Parser:
         push_value = values.append
         pos = 0
         n = len(text)
-        line = 1
-        line_start = 0
         while True:
             row = actions[states[-1]]
             m = scan(text, pos)
@@ -92,13 +90,7 @@ class _Parser:
                 kind = m.lastgroup
                 end = m.end()
                 value = m.group(kind)
-                begin = end - len(value)
-                if begin != pos:
-                    newlines = text.count("\n", pos, begin)
-                    if newlines:
-                        line += newlines
-                        line_start = text.rfind("\n", pos, begin) + 1
-                    pos = begin
+                pos = end - len(value)
                 if kind == "P":
                     kind = punctuation[value]
                     if kind not in row:
@@ -112,18 +104,14 @@ class _Parser:
                     keyword = keywords.get(value)
                     if keyword is not None and keyword in row:
                         kind = keyword
-                token = (kind, value, pos, line, pos - line_start + 1)
+                token = (kind, value, pos)
                 pos = end
             else:
                 rest = self.skip(text, pos).end()
                 if rest < n:
-                    newlines = text.count("\n", pos, rest)
-                    if newlines:
-                        line += newlines
-                        line_start = text.rfind("\n", pos, rest) + 1
                     raise _ScanError(rest, states, values)
                 kind = "$END"
-                token = (kind, "", n, line, n - line_start + 1)
+                token = (kind, "", n)
             while True:
                 action = row.get(kind)
                 if action is None:
@@ -261,11 +249,11 @@ def _point(file: str, text: str, pos: int, length: int = 0) -> Span:
     return Span(file, pos, pos + length, line, column, line, column + length)
 
 
-def _last_line(values: list) -> int | None:
+def _last_line(values: list, lines: SourceLines) -> int | None:
     """The line where the text parsed so far ends."""
     for value in reversed(values):
-        if type(value) is tuple and len(value) == 5 and isinstance(value[0], str):
-            return value[3]
+        if type(value) is tuple and len(value) == 3 and isinstance(value[0], str):
+            return lines.position(value[2] + len(value[1]))[0]
         span = getattr(value, "span", None)
         if isinstance(span, Span):
             return span.end_line
@@ -298,8 +286,9 @@ def _diagnose(exc: Exception, parser: _Parser, file: str, text: str, start: str
     if text.startswith("/*", pos):
         return error("unterminated comment '/*'", span, (), ("a comment ends with '*/'",)), pos
     notes: list[str] = []
-    previous = _last_line(exc.values)
-    if any(word.startswith("'.'") for word in expected) and previous and previous < tok[3]:
+    previous = _last_line(exc.values, parser.builder.lines)
+    if (any(word.startswith("'.'") for word in expected) and previous
+            and previous < span.line):
         notes.append(f"is a '.' missing at the end of line {previous}?")
     if tok[0] == "ATOM" and tok[1][:1] == "." and pos > 0 and not text[pos - 1].isspace():
         notes.append(_DOT_NOTE)
@@ -323,9 +312,8 @@ def _run(text: str, file: str, start: str) -> object:
     work = text
     with _lock:
         builder = parser.builder
-        builder.file = file
         while True:
-            builder.text = work
+            builder.start_text(file, work)
             # the parse only allocates (no cycles): collections would re-scan the growing AST
             collecting = gc.isenabled()
             gc.disable()
