@@ -370,11 +370,14 @@ class GoalBuilder:
             )
             if not label.functor and not label.annots:
                 label = None
-        return dataclasses.replace(
-            plan,
-            trigger=self._trigger(with_annots(trigger, *annots)),
-            context=None if plan.context is None else strip_ap(plan.context),
-            label=label,
+        return Plan(
+            self._trigger(with_annots(trigger, *annots)),
+            None if plan.context is None else strip_ap(plan.context),
+            plan.body,
+            label,
+            plan.goal_condition,
+            plan.subplans,
+            span=plan.span,
         )
 
     def _grouped(self, shape: GoalShape) -> None:

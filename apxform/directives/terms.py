@@ -113,30 +113,33 @@ def var_names(term: Node) -> list[str]:
 
 def map_vars(term: Term, function: Callable[[Var], Term]) -> Term:
     """``term`` with every variable replaced by ``function(var)`` (plain data terms only)."""
-    if isinstance(term, Var):
+    kind = type(term)
+    if kind is Var:
         replaced = function(term)
-        if isinstance(replaced, Var) and (term.annots or term.annots_tail is not None):
+        if type(replaced) is Var and (term.annots or term.annots_tail is not None):
             return Var(
                 replaced.name,
-                tuple(map_vars(a, function) for a in term.annots),
+                tuple([map_vars(a, function) for a in term.annots]),
                 None if term.annots_tail is None else map_vars(term.annots_tail, function),
             )
         return replaced
-    if isinstance(term, Literal):
+    if kind is Literal:
+        if not term.args and not term.annots and term.annots_tail is None:
+            return term  # an atom: nothing to map, nothing to rebuild
         return relit(
             term,
-            tuple(map_vars(a, function) for a in term.args),
-            tuple(map_vars(a, function) for a in term.annots),
+            tuple([map_vars(a, function) for a in term.args]),
+            tuple([map_vars(a, function) for a in term.annots]),
             None if term.annots_tail is None else map_vars(term.annots_tail, function),
         )
-    if isinstance(term, ListTerm):
+    if kind is ListTerm:
         return ListTerm(
-            tuple(map_vars(i, function) for i in term.items),
+            tuple([map_vars(i, function) for i in term.items]),
             None if term.tail is None else map_vars(term.tail, function),
         )
-    if isinstance(term, BinOp):
+    if kind is BinOp:
         return BinOp(term.op, map_vars(term.left, function), map_vars(term.right, function))
-    if isinstance(term, UnOp):
+    if kind is UnOp:
         return UnOp(term.op, map_vars(term.operand, function))
     return term
 
