@@ -119,20 +119,34 @@ def _ast_memory(text: str) -> float:
     return current / 1e6
 
 
-def _command_time(text: str, repeat: int) -> tuple[float, float] | None:
-    """Best wall time and CPU time of ``apxform <file>`` (the whole rewrite command) on ``text``."""
+def _command_time(text: str, repeat: int, bytecode: bool) -> tuple[float, float] | None:
+    """Best wall and CPU time of ``apxform --approach 3 <file>`` (the whole rewrite command).
+
+    ``bytecode``: Python may write and use compiled-module caches, as in a normal install
+    (kept in a temporary folder, not in the source tree); without it every module is compiled
+    from source at each start, as under ``PYTHONDONTWRITEBYTECODE=1``.
+    """
     exe = Path(sys.executable).with_name("apxform")
     if not exe.exists():
         return None
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "agent.asl")
         Path(path).write_text(text, encoding="utf-8")
-        subprocess.run([str(exe), path], capture_output=True, check=False)  # warm the table cache
+        Path(tmp, "lib.asl").write_text("lib_loaded.\n", encoding="utf-8")  # the program's include
+        env = dict(os.environ)
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        if bytecode:
+            env["PYTHONPYCACHEPREFIX"] = os.path.join(tmp, "pycache")
+        else:
+            env["PYTHONDONTWRITEBYTECODE"] = "1"
+        command = [str(exe), "--approach", "3", path]
+        # warm the table and bytecode caches; the command must succeed
+        subprocess.run(command, capture_output=True, check=True, env=env)
         walls, cpus = [], []
         for _ in range(repeat):
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             start = time.perf_counter()
-            subprocess.run([str(exe), path], capture_output=True, check=False)
+            subprocess.run(command, capture_output=True, check=True, env=env)
             walls.append(time.perf_counter() - start)
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
             cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
@@ -174,7 +188,8 @@ def main() -> None:
     items = parse_program(full).items
     t_print = _best(lambda: "\n".join(print_item(item) for item in items), args.repeat)
     memory = _ast_memory(full)
-    command = _command_time(small, max(args.repeat, 5))
+    commands = [(bytecode, _command_time(small, max(args.repeat, 5), bytecode))
+                for bytecode in (True, False)]
 
     print(f"program: {len(full):,} chars, {full.count(chr(10)):,} lines, "
           f"{full.count('<-'):,} plans (all constructs)")
@@ -185,9 +200,11 @@ def main() -> None:
           f"({t_parse + t_print:.2f} s)")
     print(f"AST memory           {memory:6.1f} MB for {mb:.2f} MB of source   "
           f"target <= {TARGET_AST_MB}")
-    if command is not None:
-        print(f"apxform command, 10 KB file: {command[0]:.3f} s wall, {command[1]:.3f} s CPU   "
-              f"target <= {TARGET_COMMAND_S} wall")
+    for bytecode, command in commands:
+        if command is not None:
+            how = "bytecode cached" if bytecode else "no bytecode cache"
+            print(f"apxform --approach 3, 10 KB file, {how}: {command[0]:.3f} s wall, "
+                  f"{command[1]:.3f} s CPU   target <= {TARGET_COMMAND_S} wall")
 
     other = _python_agentspeak()
     common_mb = len(common) / 1e6

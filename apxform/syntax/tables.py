@@ -2,22 +2,21 @@
 
 lark computes the LALR(1) tables once per grammar version; they are stored
 as plain Python data in the user's cache directory (keyed by a hash of the
-grammar and the lark version) so that starting ``apxform`` needs neither the
+grammar) so that starting ``apxform`` needs neither the
 grammar analysis nor, usually, importing lark at all.
 """
 
 from __future__ import annotations
 
-import hashlib
 import marshal
 import os
 import sys
+import zlib
 from dataclasses import astuple, dataclass
-from pathlib import Path
 
 __all__ = ["Tables", "grammar_text", "load_tables"]
 
-_FORMAT = 3
+_FORMAT = 4
 
 
 @dataclass(frozen=True, slots=True)
@@ -43,26 +42,25 @@ class Tables:
 
 def grammar_text() -> str:
     """The grammar: from the installed package, else from the source tree (editable install)."""
-    package = Path(__file__).resolve().parents[1]
-    for candidate in (package / "grammars" / "agentspeak.lark",
-                      package.parent / "grammars" / "agentspeak.lark"):
-        if candidate.is_file():
-            return candidate.read_text(encoding="utf-8")
+    package = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    for candidate in (os.path.join(package, "grammars", "agentspeak.lark"),
+                      os.path.join(os.path.dirname(package), "grammars", "agentspeak.lark")):
+        if os.path.isfile(candidate):
+            with open(candidate, encoding="utf-8") as handle:
+                return handle.read()
     from importlib.resources import files  # e.g. a zipped install
 
     return (files("apxform") / "grammars" / "agentspeak.lark").read_text(encoding="utf-8")
 
 
-def _cache_file(key: str) -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "apxform" / f"agentspeak-tables-{key}.marshal"
-
-
-def _key(grammar: str) -> str:
+def _cache_file(grammar: str) -> str:
     # the tables depend only on the grammar (any lark computes the same LALR(1) tables);
-    # marshal's format depends on the Python version
-    text = f"{_FORMAT}\n{sys.version_info[:2]}\n{grammar}"
-    return hashlib.sha256(text.encode()).hexdigest()[:20]
+    # marshal's format depends on the Python version. The checksum only spreads grammar
+    # versions over files: the cached grammar text itself is compared on loading.
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    major, minor = sys.version_info[:2]
+    name = f"agentspeak-tables-{_FORMAT}-py{major}{minor}-{zlib.crc32(grammar.encode()):08x}"
+    return os.path.join(base, "apxform", name + ".marshal")
 
 
 def _build(grammar: str) -> Tables:
@@ -120,19 +118,23 @@ def _build(grammar: str) -> Tables:
 def load_tables() -> Tables:
     """The tables for the current grammar: from the cache, else built with lark (and cached)."""
     grammar = grammar_text()
-    path = _cache_file(_key(grammar))
+    path = _cache_file(grammar)
     try:
-        return Tables(*marshal.loads(path.read_bytes()))
+        with open(path, "rb") as handle:
+            cached_grammar, fields = marshal.loads(handle.read())
+        if cached_grammar == grammar:
+            return Tables(*fields)
     except (OSError, ValueError, EOFError, TypeError):
         pass  # no cache yet, or a broken one: build below
     tables = _build(grammar)
     try:
         import tempfile
 
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        folder = os.path.dirname(path)
+        os.makedirs(folder, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
         with os.fdopen(fd, "wb") as handle:
-            handle.write(marshal.dumps(astuple(tables)))
+            handle.write(marshal.dumps((grammar, astuple(tables))))
         os.replace(tmp, path)
     except OSError:
         pass  # read-only home: build the tables every time
