@@ -20,6 +20,7 @@ import os
 import re
 import threading
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from apxform.syntax import ast
 from apxform.syntax.ast import Body, Plan, Program, SourceLines, Span, Trigger
@@ -27,12 +28,15 @@ from apxform.syntax.builder import Builder, BuildError
 from apxform.syntax.errors import Diagnostic, DiagnosticError, error
 from apxform.syntax.tables import Tables, grammar_text, load_tables
 
+if TYPE_CHECKING:
+    from apxform.syntax.lark_engine import LarkEngine
+
 __all__ = ["grammar_text", "original_items", "parse_body", "parse_file", "parse_plan",
            "parse_program", "parse_term"]
 
 _MAX_ERRORS = 20
 # regular-expression terminals, in the order the scanner tries them (NUMBER before ATOM: `.5`)
-_SCANNED = ("NUMBER", "ATOM", "VAR", "UNNAMEDVAR", "STRING")
+_SCANNED = ("NUMBER", "ATOM", "DOT", "VAR", "UNNAMEDVAR", "STRING")
 _SKIP = r"[ \t\r\n\f]+|//[^\n]*|(?s:/\*.*?\*/)"
 
 
@@ -263,30 +267,57 @@ def _last_line(values: list, lines: SourceLines) -> int | None:
 def _diagnose(exc: Exception, parser: _Parser, file: str, text: str, start: str
               ) -> tuple[Diagnostic, int]:
     """The diagnostic for one failure of the driver, and the offset where it happened."""
-    words_of = parser.tables.terminal_words
-    if isinstance(exc, _ScanError):
-        pos = exc.pos
-        if text[pos] == '"':
-            message = "unterminated string (a string ends on the same line)"
-        else:
-            message = f"unexpected character {text[pos]!r}"
-        expected = _expected_words(parser.acceptable(exc.states, start), words_of, exc.values)
-        return error(message, _point(file, text, pos, 1), expected), pos
     if isinstance(exc, BuildError):
         where = exc.where
         span = where.span if hasattr(where, "span") else parser.builder.span(where, where)
         return error(exc.message, span), span.start
+    if isinstance(exc, _ScanError):
+        return _bad_character(exc.pos, parser.acceptable(exc.states, start), exc.values,
+                              parser, file, text)
     assert isinstance(exc, _ParseError)
-    tok = exc.token
+    return _bad_token(exc.token, parser.acceptable(exc.states, start), exc.values,
+                      parser, file, text)
+
+
+def _diagnose_lark(exc: Exception, engine: LarkEngine, parser: _Parser, file: str, text: str
+                   ) -> tuple[Diagnostic, int]:
+    """The diagnostic for one failure of lark's parser (the reference engine)."""
+    from apxform.syntax import lark_engine
+
+    if isinstance(exc, BuildError):
+        where = exc.where
+        span = where.span if hasattr(where, "span") else engine.builder.span(where, where)
+        return error(exc.message, span), span.start
+    expected = lark_engine.expected_terminals(exc)  # type: ignore[arg-type]
+    values = lark_engine.value_stack(exc)  # type: ignore[arg-type]
+    tok = lark_engine.error_token(exc, text)  # type: ignore[arg-type]
+    if tok is None:
+        return _bad_character(lark_engine.error_offset(exc), expected,  # type: ignore[arg-type]
+                              values, parser, file, text)
+    return _bad_token(tok, expected, values, parser, file, text)
+
+
+def _bad_character(pos: int, acceptable: set[str], values: list, parser: _Parser, file: str,
+                   text: str) -> tuple[Diagnostic, int]:
+    if text[pos] == '"':
+        message = "unterminated string (a string ends on the same line)"
+    else:
+        message = f"unexpected character {text[pos]!r}"
+    expected = _expected_words(acceptable, parser.tables.terminal_words, values)
+    return error(message, _point(file, text, pos, 1), expected), pos
+
+
+def _bad_token(tok: tuple, acceptable: set[str], values: list, parser: _Parser, file: str,
+               text: str) -> tuple[Diagnostic, int]:
     pos = tok[2]
-    expected = _expected_words(parser.acceptable(exc.states, start), words_of, exc.values)
+    expected = _expected_words(acceptable, parser.tables.terminal_words, values)
     if tok[0] == "$END":
         return error("unexpected end of input", _point(file, text, pos), expected), pos
     span = parser.builder.span(tok, tok)
     if text.startswith("/*", pos):
         return error("unterminated comment '/*'", span, (), ("a comment ends with '*/'",)), pos
     notes: list[str] = []
-    previous = _last_line(exc.values, parser.builder.lines)
+    previous = _last_line(values, parser.builder.lines)
     if (any(word.startswith("'.'") for word in expected) and previous
             and previous < span.line):
         notes.append(f"is a '.' missing at the end of line {previous}?")
@@ -305,22 +336,52 @@ def _blank(text: str, start: int, end: int) -> str:
     return text[:start] + hole + text[end:]
 
 
-def _run(text: str, file: str, start: str) -> object:
+_ENGINES = ("fast", "lark")
+_lark_instance: LarkEngine | None = None
+
+
+def _lark_engine() -> LarkEngine:
+    global _lark_instance
+    if _lark_instance is None:
+        from apxform.syntax.lark_engine import LarkEngine
+
+        _lark_instance = LarkEngine(_parser().tables)
+    return _lark_instance
+
+
+def _run(text: str, file: str, start: str, engine: str = "fast") -> object:
     """Parse; on errors, collect them (resynchronising at component ends) and raise."""
+    if engine not in _ENGINES:
+        raise ValueError(f"unknown parser engine {engine!r} (expected 'fast' or 'lark')")
     parser = _parser()
+    if engine == "lark":
+        from lark.exceptions import UnexpectedInput
+
+        reference = _lark_engine()
+        failures: tuple[type[Exception], ...] = (UnexpectedInput, BuildError)
+        builders = (parser.builder, reference.builder)
+    else:
+        failures = (_ScanError, _ParseError, BuildError)
+        builders = (parser.builder,)
     diagnostics: list[Diagnostic] = []
     work = text
     with _lock:
-        builder = parser.builder
         while True:
-            builder.start_text(file, work)
+            for builder in builders:
+                builder.start_text(file, work)
             # the parse only allocates (no cycles): collections would re-scan the growing AST
             collecting = gc.isenabled()
             gc.disable()
             try:
-                result = parser.run(work, start)
-            except (_ScanError, _ParseError, BuildError) as exc:
-                diagnostic, pos = _diagnose(exc, parser, file, work, start)
+                if engine == "lark":
+                    result = reference.run(work, start)
+                else:
+                    result = parser.run(work, start)
+            except failures as exc:
+                if engine == "lark":
+                    diagnostic, pos = _diagnose_lark(exc, reference, parser, file, work)
+                else:
+                    diagnostic, pos = _diagnose(exc, parser, file, work, start)
                 diagnostics.append(diagnostic)
                 if start != "start" or len(diagnostics) >= _MAX_ERRORS:
                     break
@@ -352,9 +413,13 @@ _RECENT: dict[tuple[str, str], tuple] = {}
 _RECENT_SIZE = 8
 
 
-def parse_program(text: str, file: str = "<string>") -> Program:
-    """Parse an agent program (``.asl`` text); includes are not resolved."""
-    items = tuple(_run(text, file, "start"))  # type: ignore[arg-type]
+def parse_program(text: str, file: str = "<string>", engine: str = "fast") -> Program:
+    """Parse an agent program (``.asl`` text); includes are not resolved.
+
+    ``engine="lark"`` runs lark's own LALR parser and contextual lexer instead of the fast
+    driver (the reference the tests compare the fast driver with; slower, imports lark).
+    """
+    items = tuple(_run(text, file, "start", engine))  # type: ignore[arg-type]
     with _lock:
         _RECENT.pop((file, text), None)
         _RECENT[(file, text)] = items
@@ -378,16 +443,16 @@ def parse_file(path: str | os.PathLike[str], include_paths: Sequence[str | os.Pa
     return load_program(path, include_paths)
 
 
-def parse_term(text: str, file: str = "<string>") -> ast.Term:
+def parse_term(text: str, file: str = "<string>", engine: str = "fast") -> ast.Term:
     """Parse one term (``p(X)[a]``, ``X + 1``, ``{ +!g <- a }``...)."""
-    return _run(text, file, "term_only")  # type: ignore[return-value]
+    return _run(text, file, "term_only", engine)  # type: ignore[return-value]
 
 
-def parse_body(text: str, file: str = "<string>") -> Body:
+def parse_body(text: str, file: str = "<string>", engine: str = "fast") -> Body:
     """Parse a plan body (``a; !g; ?b(X)``)."""
-    return _run(text, file, "body_only")  # type: ignore[return-value]
+    return _run(text, file, "body_only", engine)  # type: ignore[return-value]
 
 
-def parse_plan(text: str, file: str = "<string>") -> Plan:
+def parse_plan(text: str, file: str = "<string>", engine: str = "fast") -> Plan:
     """Parse one plan; the final ``.`` is optional."""
-    return _run(text, file, "plan_only")  # type: ignore[return-value]
+    return _run(text, file, "plan_only", engine)  # type: ignore[return-value]
