@@ -183,8 +183,11 @@ def main() -> None:
     small = generate(10_000, full=True)
     parse_program("b.")  # load the cached tables before timing
 
+    print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     mb = len(full) / 1e6
     t_parse = _best(lambda: parse_program(full), args.repeat)
+    parse_program("b.", engine="lark")  # build lark's parser before timing
+    t_lark = _best(lambda: parse_program(full, engine="lark"), args.repeat)
     items = parse_program(full).items
     t_print = _best(lambda: "\n".join(print_item(item) for item in items), args.repeat)
     memory = _ast_memory(full)
@@ -196,6 +199,8 @@ def main() -> None:
     print("(CPU time of this process, best of --repeat runs)")
     print(f"apxform parse        {mb / t_parse:6.2f} MB/s   ({t_parse:.2f} s)"
           f"   target >= {TARGET_PARSE_MBS}")
+    print(f"  same, engine='lark' {mb / t_lark:6.2f} MB/s   ({t_lark:.2f} s)   "
+          f"fast driver {t_lark / t_parse:.2f}x faster")
     print(f"apxform parse+print  {mb / (t_parse + t_print):6.2f} MB/s   "
           f"({t_parse + t_print:.2f} s)")
     print(f"AST memory           {memory:6.1f} MB for {mb:.2f} MB of source   "
@@ -209,14 +214,18 @@ def main() -> None:
     other = _python_agentspeak()
     common_mb = len(common) / 1e6
     t_ours = _best(lambda: parse_program(common), args.repeat)
+    t_ours_lark = _best(lambda: parse_program(common, engine="lark"), args.repeat)
     print(f"\ncommon-subset program: {len(common):,} chars")
     print(f"apxform parse             {common_mb / t_ours:6.2f} MB/s")
+    print(f"apxform parse, lark       {common_mb / t_ours_lark:6.2f} MB/s")
     if other is None:
         print("python-agentspeak         not installed (pip install agentspeak)")
-        return
-    t_other = _best(lambda: other(common), args.repeat)
-    print(f"python-agentspeak parse   {common_mb / t_other:6.2f} MB/s")
-    print(f"ratio apxform / python-agentspeak: {t_other / t_ours:.2f}x")
+    else:
+        t_other = _best(lambda: other(common), args.repeat)
+        print(f"python-agentspeak parse   {common_mb / t_other:6.2f} MB/s")
+        print(f"ratio apxform / python-agentspeak: {t_other / t_ours:.2f}x "
+              f"(engine='lark': {t_other / t_ours_lark:.2f}x)")
+    print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 if __name__ == "__main__":

@@ -264,13 +264,17 @@ def _last_line(values: list, lines: SourceLines) -> int | None:
     return None
 
 
+def _build_error(exc: BuildError, builder: Builder) -> tuple[Diagnostic, int]:
+    where = exc.where
+    span = where.span if hasattr(where, "span") else builder.span(where, where)
+    return error(exc.message, span), span.start
+
+
 def _diagnose(exc: Exception, parser: _Parser, file: str, text: str, start: str
               ) -> tuple[Diagnostic, int]:
     """The diagnostic for one failure of the driver, and the offset where it happened."""
     if isinstance(exc, BuildError):
-        where = exc.where
-        span = where.span if hasattr(where, "span") else parser.builder.span(where, where)
-        return error(exc.message, span), span.start
+        return _build_error(exc, parser.builder)
     if isinstance(exc, _ScanError):
         return _bad_character(exc.pos, parser.acceptable(exc.states, start), exc.values,
                               parser, file, text)
@@ -285,9 +289,7 @@ def _diagnose_lark(exc: Exception, engine: LarkEngine, parser: _Parser, file: st
     from apxform.syntax import lark_engine
 
     if isinstance(exc, BuildError):
-        where = exc.where
-        span = where.span if hasattr(where, "span") else engine.builder.span(where, where)
-        return error(exc.message, span), span.start
+        return _build_error(exc, engine.builder)
     expected = lark_engine.expected_terminals(exc)  # type: ignore[arg-type]
     values = lark_engine.value_stack(exc)  # type: ignore[arg-type]
     tok = lark_engine.error_token(exc, text)  # type: ignore[arg-type]

@@ -12,9 +12,8 @@ from pathlib import Path
 
 import pytest
 from hypothesis import given
-from hypothesis import strategies as st
 from syntax_strategies import all_terms, bodies, plans, programs
-from test_errors import MALFORMED, SEED_PROGRAM, TOKENS
+from test_errors import EDITS, MALFORMED, SEED_PROGRAM, mutate
 
 from apxform.syntax.ast import Literal
 from apxform.syntax.errors import DiagnosticError
@@ -89,13 +88,9 @@ def test_random_plans_parse_equal_under_both_engines(plan: object) -> None:
     assert_engines_agree(parse_plan, print_item(plan))  # type: ignore[arg-type]
 
 
-@given(st.lists(st.tuples(st.integers(0, len(SEED_PROGRAM)), st.integers(0, 3),
-                          st.sampled_from(TOKENS)), min_size=1, max_size=4))
+@given(EDITS)
 def test_mutated_programs_fail_at_the_same_place_under_both_engines(edits: list) -> None:
-    text = SEED_PROGRAM
-    for pos, delete, insert in edits:
-        pos = min(pos, len(text))
-        text = text[:pos] + insert + text[pos + delete :]
+    text = mutate(SEED_PROGRAM, edits)
     lark = _outcome(parse_program, text, "lark")
     fast = _outcome(parse_program, text, "fast")
     if fast[0] == "tree":

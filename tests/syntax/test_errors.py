@@ -130,6 +130,18 @@ TOKENS = [".", ";", "(", ")", "[", "]", "{", "}", "|", "&", "<-", ":-", ":", "+"
           "'", '"', "/*", "//", "::", "~", "@", "X", "a", "1", ".5", "if", "not", "\n", " "]
 
 
+EDITS = st.lists(st.tuples(st.integers(0, len(SEED_PROGRAM)), st.integers(0, 3),
+                          st.sampled_from(TOKENS)), min_size=1, max_size=4)
+
+
+def mutate(text: str, edits: list[tuple[int, int, str]]) -> str:
+    """``text`` with each (position, characters to delete, text to insert) edit applied."""
+    for pos, delete, insert in edits:
+        pos = min(pos, len(text))
+        text = text[:pos] + insert + text[pos + delete :]
+    return text
+
+
 def assert_only_diagnostics(text: str) -> None:
     for parse in (parse_program, parse_term, parse_body, parse_plan):
         try:
@@ -150,14 +162,9 @@ def test_random_bytes_decoded_raise_only_located_diagnostics(data: bytes) -> Non
     assert_only_diagnostics(data.decode("utf-8", errors="replace"))
 
 
-@given(st.lists(st.tuples(st.integers(0, len(SEED_PROGRAM)), st.integers(0, 3),
-                          st.sampled_from(TOKENS)), min_size=1, max_size=4))
+@given(EDITS)
 def test_mutated_programs_raise_only_located_diagnostics(edits: list) -> None:
-    text = SEED_PROGRAM
-    for pos, delete, insert in edits:
-        pos = min(pos, len(text))
-        text = text[:pos] + insert + text[pos + delete :]
-    assert_only_diagnostics(text)
+    assert_only_diagnostics(mutate(SEED_PROGRAM, edits))
 
 
 def test_deep_nesting_is_a_diagnostic_not_a_crash() -> None:
