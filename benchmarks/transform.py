@@ -2,8 +2,8 @@
 
     .venv/bin/python benchmarks/transform.py [--size-kb 1000] [--repeat 3]
 
-Prints, for the same generated program in the same run: read+parse, the
-rewrite alone, printing, and the whole pipeline, with the rewrite's share of
+Prints, for the same generated program in the same run (CPU seconds): read+parse,
+the rewrite alone, printing, and the whole pipeline, with the rewrite's share of
 the parse time (target: the rewrite adds at most 50 %); then the wall time of
 the whole `apxform` command on a 10 KB agent (target: at most 0.15 s) next to
 a bare `python -c pass` start.
@@ -56,12 +56,16 @@ def program(size: int) -> str:
 
 
 def best(function: Callable[[], object], repeat: int) -> float:
-    """The fastest of ``repeat`` runs, in seconds."""
+    """The fastest of ``repeat`` runs, in CPU seconds of this process.
+
+    CPU time, not wall time: on a shared machine the wall time of a stage swings
+    with the load, the CPU it needs much less.
+    """
     times = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = time.process_time()
         function()
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return min(times)
 
 
@@ -117,7 +121,8 @@ def main() -> int:
         small.write_text(program(10_000))
         stages = pipeline(big, args.repeat)
         parse = stages["read+parse"]
-        print(f"program: {big.stat().st_size / 1e6:.2f} MB, approach 3, best of {args.repeat}")
+        size = big.stat().st_size / 1e6
+        print(f"program: {size:.2f} MB, approach 3, CPU seconds, best of {args.repeat}")
         print(f"{'stage':<12} {'seconds':>9} {'x parse':>8}")
         for name, seconds in stages.items():
             print(f"{name:<12} {seconds:9.3f} {seconds / parse:8.2f}")
