@@ -38,6 +38,7 @@ from apxform.interpreter.terms import (
     Var,
     add_annot,
     format_term,
+    make_struct,
     merge_annots,
 )
 from apxform.interpreter.trace import Trace, TraceRecord
@@ -124,15 +125,12 @@ class IntendedMeans:
 class Intention:
     """A stack of intended means (top at the end)."""
 
-    _ids = count(1)
-
     __slots__ = (
         "alive",
         "atomic",
         "fork_children",
         "fork_op",
         "fork_parent",
-        "id",
         "parked",
         "queued",
         "stack",
@@ -142,7 +140,6 @@ class Intention:
     )
 
     def __init__(self) -> None:
-        self.id = next(Intention._ids)
         self.stack: list[IntendedMeans] = []
         self.wait: str | None = None
         self.alive = True
@@ -150,7 +147,7 @@ class Intention:
         self.parked = False
         self.atomic = 0
         self.fork_parent: Intention | None = None
-        self.fork_children: list[Intention] | None = None
+        self.fork_children: list[tuple[Intention, IntendedMeans]] | None = None
         self.fork_op: str | None = None
         self.to_drop: list[Intention] | None = None
         self.queued = False
@@ -315,7 +312,6 @@ class Agent:
         self.timers: list[tuple[float, int, Intention, Any]] = []
         self.event_waits: list[Waiter] = []
         self.feedback: deque[tuple[Intention, bool, Term]] = deque()
-        self.pending_actions: set[int] = set()
         self.pending_asks: dict[str, tuple[Intention, Term]] = {}
         self.mailbox: deque[Any] = deque()
         self.parked: list[Intention] = []
@@ -353,7 +349,18 @@ class Agent:
         """A body literal ready to become an event or belief: exported, ``source(self)`` added."""
         if type(t) is Struct and not t.annots and t.atail is None:
             # the common case (``!g(X+1)``, ``+b(X)``): build the literal in one go
+            if len(t.args) == 1:
+                a = t.args[0]
+                if type(a) is Expr:
+                    x = a.left
+                    if type(x) is Var:
+                        x = b.get(x, x)
+                    y = a.right
+                    if type(x) is float and type(y) is float and a.op == "+":
+                        # ``g(N + 1)``: no generic evaluation, no argument list
+                        return make_struct(t.functor, (x + y,), _SELF_ANNOTS, t.neg, t.ns, True)
             args = []
+            ground = True
             for a in t.args:
                 ta = type(a)
                 if ta is float or ta is str:
@@ -376,8 +383,9 @@ class Agent:
                 v = apply(a, b)
                 if not _is_ground(v):
                     v = _escape(v, b)
+                    ground = False
                 args.append(v)
-            return Struct(t.functor, tuple(args), _SELF_ANNOTS, t.neg, t.ns)
+            return make_struct(t.functor, tuple(args), _SELF_ANNOTS, t.neg, t.ns, ground)
         t = self.export(t, b)
         if type(t) is Struct:
             for a in t.annots:
@@ -405,12 +413,28 @@ class Agent:
             self._check_event_waits(event)
         return False
 
-    def _meta_event(self, literal: Term, state: str) -> None:
+    def _meta_event(self, literal: Term, state: str, reason: Term = "") -> None:
+        """Post ``^!g[state(S)[reason(R)]]`` when a plan is relevant (Jason 3's goal listener;
+        ``R`` is ``""`` when the state change has no reason)."""
         if type(literal) is not Struct:
             return
-        lit = literal.with_annots(add_annot(literal.annots, Struct("state", (Struct(state),))))
+        annot = Struct("state", (Struct(state),), (Struct("reason", (reason,)),))
+        lit = literal.with_annots(add_annot(literal.annots, annot))
         if self.pl.has_candidates("^", "achieve", lit):
             self.events.append(Event("^", "achieve", lit))
+
+    def goal_state(self, intn: Intention, state: str, reason: Term = "", every: bool = False) -> None:
+        """Meta events for the goal of ``intn``'s top intended means (``every``: for each goal,
+        top down); ``dropped`` is followed by ``finished`` as in Jason."""
+        if not self.pl.has_meta_plans:
+            return
+        ims = reversed(intn.stack) if every else intn.stack[-1:]
+        for im in list(ims):
+            if im.op == "+" and im.type == "achieve":
+                lit = im.trigger_literal()
+                self._meta_event(lit, state, reason)
+                if state == "dropped":
+                    self._meta_event(lit, "finished")
 
     def _check_event_waits(self, event: Event) -> None:
         for w in list(self.event_waits):
@@ -787,7 +811,7 @@ class Agent:
             intn.queued = False
             self.intentions.remove(intn)
         parent = intn.fork_parent
-        if parent is not None and parent.alive:
+        if parent is not None and parent.alive and parent.fork_children is not None:
             self._branch_finished(parent, intn)
 
     def _remove_running(self, intn: Intention) -> None:
@@ -798,12 +822,16 @@ class Agent:
     def _branch_finished(self, parent: Intention, child: Intention) -> None:
         children = parent.fork_children or []
         if parent.fork_op == "|||":
-            parent.to_drop = [c for c in children if c is not child and c.alive]
-        elif any(c.alive for c in children):
+            parent.to_drop = [c for c, _ in children if c is not child and c.alive]
+        elif any(c.alive for c, _ in children):
             return
         parent.fork_children = None
         top = parent.stack[-1]
         top.fork = None
+        # as Jason's .join: the plan goes on with the bindings of the branch that joined last
+        for c, base in children:
+            if c is child:
+                top.unif = base.unif
         self.resume(parent)
 
     def drop_intention(self, intn: Intention) -> None:
@@ -815,14 +843,13 @@ class Agent:
         for e in list(self.events):
             if e.intention is intn:
                 self.events.remove(e)
-        for child in intn.fork_children or ():
+        for child, _ in intn.fork_children or ():
             self.drop_intention(child)
 
     def _process_feedback(self) -> None:
         intn, ok, reason = self.feedback.popleft()
         if not intn.alive:
             return
-        self.pending_actions.discard(intn.id)
         if ok:
             self.resume(intn)
         else:
@@ -846,19 +873,53 @@ class Agent:
         annots = _failure_annots(error, msg, extra, body, span)
         if self.trace is not None:
             self.record("failure", _failure_text(event, intn, error))
+        if not self.pl.has_meta_plans:
+            self._find_handler(intn, annots, event)
+            return
+        # Jason 3's goal listener: ^!g[state(failed)[reason(R)]] for the goal that failed, then
+        # executing (a -!g plan takes over) or finished, and failed + finished for the goals below
+        failed: Term = None
+        below: list[Term] = []
+        if intn is not None:
+            below = [im.trigger_literal() for im in reversed(intn.stack) if im.op == "+" and im.type == "achieve"]
+        if event is not None and event.op == "+" and event.type == "achieve":
+            failed = event.literal
+        elif intn is not None and intn.stack and intn.stack[-1].op == "+" and intn.stack[-1].type == "achieve":
+            failed = below.pop(0)
+        reason = Struct(_META_REASONS.get(error, error))
+        if failed is not None:
+            self._meta_event(failed, "failed", reason)
+        if self._find_handler(intn, annots, event):
+            if failed is not None:
+                self._meta_event(failed, "executing", Struct("has_failure_plan"))
+            return
+        if failed is not None:
+            self._meta_event(failed, "finished")
+        for lit in below:
+            self._meta_event(lit, "failed")
+            self._meta_event(lit, "finished")
+
+    def _find_handler(self, intn: Intention | None, annots: tuple[Term, ...], event: Event | None) -> bool:
+        """Post the ``-!g`` event of the nearest goal with a relevant plan; True when the failure
+        is handled (an event posted, a deliberation resumed, a fork taking it over), False when
+        the intention was dropped."""
         if event is not None and event.op == "+" and event.type == "achieve":
             lit = event.literal
             if self.pl.has_candidates("-", "achieve", lit):
                 self._post_failure(lit, annots, intn, None)
-                return
+                return True
             if intn is None:
-                return
+                return False
         if intn is None:
-            return
+            return False
         if event is None:
             self._remove_running(intn)
+        stack = intn.stack
+        # a fork branch searches only above the fork point: its bottom means is the forking plan
+        bottom = 1 if intn.fork_parent is not None else 0
         skip: Any = NOT_HANDLER
-        for im in reversed(intn.stack):
+        for i in range(len(stack) - 1, bottom - 1, -1):
+            im = stack[i]
             if skip is not NOT_HANDLER:
                 if im is skip:
                     skip = NOT_HANDLER
@@ -874,13 +935,41 @@ class Agent:
                 intn.pop()
                 intn.wait = "deliberation"
                 self._drive_deliberation(event_, gen, SubGoalResult(False, annots))
-                return
+                return True
             if im.op == "+" and im.type == "achieve":
                 lit = im.trigger_literal()
                 if self.pl.has_candidates("-", "achieve", lit):
                     self._post_failure(lit, annots, intn, im)
-                    return
+                    return True
+        if bottom:
+            return self._branch_failed(intn, annots)
         self.drop_intention(intn)
+        return False
+
+    def _branch_failed(self, branch: Intention, annots: tuple[Term, ...]) -> bool:
+        """A failure no plan inside a fork branch handles (Jason's ForkIntention): with ``|&|``
+        the other branches are dropped and the forking plan fails where it forked; with ``|||``
+        the branch just ends, and the fork fails silently only when no branch is left."""
+        parent = branch.fork_parent
+        self.drop_intention(branch)
+        if parent is None or not parent.alive or parent.fork_children is None:
+            return False
+        if parent.fork_op == "|||":
+            if any(child.alive for child, _ in parent.fork_children):
+                return True
+            self.drop_intention(parent)
+            return False
+        for child, _ in parent.fork_children:
+            if child.alive:
+                self.drop_intention(child)
+        top = parent.stack[-1]
+        if branch.stack:
+            # the branch carried the forking plan on: its bindings are the ones the failure sees
+            top.unif = branch.stack[0].unif
+        parent.fork_children = None
+        top.fork = None
+        parent.wait = None
+        return self._find_handler(parent, annots, None)
 
     def _post_failure(self, lit: Term, annots: tuple[Term, ...], intn: Intention | None, target: Any) -> None:
         if type(lit) is Struct:
@@ -904,6 +993,10 @@ def constant_literal(t: Term) -> Struct | None:
     if type(t) is Struct and t.ground and not t.annots and t.atail is None:
         return Struct(t.functor, t.args, _SELF_ANNOTS, t.neg, t.ns)
     return None
+
+
+_META_REASONS = {"internal_action": "ia_failed"}
+"""Meta-event reasons that differ from the failure's ``error`` (Jason passes ``ia_failed``)."""
 
 
 def _is_ap(a: Term) -> bool:

@@ -710,10 +710,12 @@ def drop_intention(ctx: IAContext, goal: Term = None) -> bool:
     """Drop every intention that has ``goal`` (the current one without argument)."""
     ag = ctx.agent
     if goal is None:
+        ag.goal_state(ctx.intention, "dropped", every=True)
         ag.drop_intention(ctx.intention)
         ctx.intention.wait = "dropped"
         return True
     for intn, _ in _goal_ims(ag, goal):
+        ag.goal_state(intn, "dropped", every=True)
         ag.drop_intention(intn)
         if intn is ctx.intention:
             intn.wait = "dropped"
@@ -767,6 +769,7 @@ def suspend(ctx: IAContext, goal: Term = None) -> bool:
     targets = [ctx.intention] if goal is None else [i for i, _ in _goal_ims(ag, goal)]
     for intn in targets:
         intn.suspended = True
+        ag.goal_state(intn, "suspended", _SUSPEND_IA)
         if intn.queued:
             ag.intentions.remove(intn)
             intn.queued = False
@@ -784,14 +787,22 @@ def resume(ctx: IAContext, goal: Term) -> bool:
     """Resume suspended intentions with ``goal``."""
     ag = ctx.agent
     for intn, _ in _goal_ims(ag, goal):
+        if not intn.suspended:
+            continue
         intn.suspended = False
+        ag.goal_state(intn, "resumed", _RESUME_IA)
         if intn.parked:
             intn.parked = False
             if intn in ag.parked:
                 ag.parked.remove(intn)
             if intn.wait is None:
                 ag.requeue(intn)
+                ag.goal_state(intn, "executing")
     return True
+
+
+_SUSPEND_IA = Struct("suspend_ia")
+_RESUME_IA = Struct("resume_ia")
 
 
 # ---------------------------------------------------------------- plans

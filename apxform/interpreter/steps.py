@@ -176,7 +176,6 @@ class Action(Step):
 
         intn.wait = "action"
         intn_ref = intn
-        ag.pending_actions.add(intn.id)
 
         def done(ok: bool, reason: Any = None) -> None:
             value = percept_to_runtime(reason) if reason is not None else None
@@ -323,12 +322,12 @@ class Fork(Step):
             cim.cont = [branch] if branch is not None else []
             child.push(cim)
             child.fork_parent = intn
-            children.append(child)
+            children.append((child, cim))
         intn.fork_children = children
         intn.fork_op = self.op
         im.fork = True
         intn.wait = "fork"
-        for child in children:
+        for child, _ in children:
             ag.requeue(child)
 
 

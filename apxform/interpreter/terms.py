@@ -136,6 +136,24 @@ class Struct:
         return format_term(self)
 
 
+_new_object = object.__new__
+
+
+def make_struct(functor: str, args: tuple[Term, ...], annots: tuple[Term, ...], neg: bool,
+                ns: str | None, ground: bool) -> Struct:
+    """A :class:`Struct` without a tail whose groundness the caller already knows
+    (the hot paths that build literals from ground parts skip the scan)."""
+    s = _new_object(Struct)
+    s.functor = functor
+    s.args = args
+    s.annots = annots
+    s.neg = neg
+    s.ns = ns
+    s.atail = None
+    s.ground = ground
+    return s
+
+
 class Nil:
     """The empty list ``[]`` (one instance, :data:`NIL`)."""
 

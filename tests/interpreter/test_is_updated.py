@@ -3,18 +3,12 @@
 from __future__ import annotations
 
 from apxform.interpreter.clock import EPOCH_MS
-from apxform.interpreter.mas import Mas
 from apxform.interpreter.stdlib import stamp_ms
 from apxform.interpreter.terms import Struct
-from apxform.syntax.parser import parse_program
 
+from .helpers import printed
 
-def run(src: str) -> list[str]:
-    lines: list[str] = []
-    mas = Mas(output=lambda a, t: lines.append(t))
-    mas.add_agent("ag", parse_program(src))
-    mas.run(max_cycles=10_000)
-    return lines
+run = printed
 
 
 def test_no_lifetime_means_known_is_updated() -> None:
