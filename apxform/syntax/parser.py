@@ -70,13 +70,20 @@ class _Parser:
             (getattr(self.builder, name) if name else None, size, origin)
             for name, size, origin in tables.rules
         ]
+        # the hot loop's tables: a reduce action (-1 - rule) indexes the reversed rules
+        # directly, and each state's shifts and gotos share one dictionary (terminal names
+        # are upper case, nonterminals lower case), in a list indexed by state
+        self.by_action = self.rules[::-1]
+        self.table: list[dict[str, int]] = [
+            {**tables.actions.get(state, {}), **tables.gotos.get(state, {})}
+            for state in range(max(tables.actions) + 1)
+        ]
 
     def run(self, text: str, start: str) -> object:
         """Parse ``text`` from the ``start`` symbol; raises ``_ScanError``, ``_ParseError``,
         ``BuildError``."""
-        actions = self.tables.actions
-        gotos = self.tables.gotos
-        rules = self.rules
+        table = self.table
+        rules = self.by_action
         punctuation = self.tables.punctuation
         keywords = self.tables.keywords
         scan = self.scan
@@ -88,7 +95,7 @@ class _Parser:
         pos = 0
         n = len(text)
         while True:
-            row = actions[states[-1]]
+            row = table[states[-1]]
             m = scan(text, pos)
             if m is not None:
                 kind = m.lastgroup
@@ -124,7 +131,7 @@ class _Parser:
                     push_state(action)
                     push_value(token)
                     break
-                method, size, origin = rules[-1 - action]
+                method, size, origin = rules[action]
                 if method is None:
                     # a `?rule` with one child: the value stays, only the state changes
                     states.pop()
@@ -135,10 +142,11 @@ class _Parser:
                     push_value(method(children))
                 else:
                     push_value(method([]))
-                push_state(gotos[states[-1]][origin])
-                if kind == "$END" and states[-1] == end_state:
+                state = table[states[-1]][origin]
+                push_state(state)
+                if state == end_state and kind == "$END":
                     return values[-1]
-                row = actions[states[-1]]
+                row = table[state]
 
     def acceptable(self, states: list, start: str) -> set[str]:
         """The terminals that could come next after the parser's ``states`` stack."""

@@ -35,3 +35,11 @@ def test_a_warm_start_does_not_import_lark(tmp_path: Path) -> None:
     second = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                             check=True)
     assert (first.stdout.strip(), second.stdout.strip()) == ("True", "False")
+
+
+def test_terminal_and_nonterminal_names_are_disjoint() -> None:
+    # the driver keeps a state's shifts and gotos in one dictionary
+    loaded = tables.load_tables()
+    terminals = {name for row in loaded.actions.values() for name in row}
+    nonterminals = {name for row in loaded.gotos.values() for name in row}
+    assert terminals and nonterminals and not terminals & nonterminals
