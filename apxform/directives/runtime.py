@@ -11,11 +11,13 @@ plan for ``-b``).
 
 from __future__ import annotations
 
+import re
 from functools import cache
 
 from apxform.syntax.ast import Item
 
 RUNTIMES = ("internal-action", "portable")
+_ISOLATED = re.compile(r"\?([XB])\[ap\]\.")
 
 _INTERNAL_ACTION = {
     "update": """
@@ -74,7 +76,13 @@ def common_items(needs: frozenset[str], runtime: str) -> tuple[Item, ...]:
     items: list[Item] = []
     for kind in ("update", "reveal", "threaded"):
         if kind in needs:
-            items.extend(_strip_spans(_parsed(table[kind])))
+            text = table[kind]
+            if "isolate" in needs:
+                # A finished sub-goal hands its bindings back to the caller (Jason unifies
+                # them): run the test goal in a one-pass for, whose bindings end with it,
+                # so an AP plan cannot bind the free arguments of the deliberating goal.
+                text = _ISOLATED.sub(r"for (\1 = \1) { ?\1[ap] }.", text)
+            items.extend(_strip_spans(_parsed(text)))
     if runtime == "portable" and "update" in needs:
         items.extend(_strip_spans(_parsed(_PORTABLE_RULES)))
     return tuple(items)

@@ -275,16 +275,25 @@ class GoalBuilder:
 
     def _call(self, reveal: _Reveal, threaded: tuple[Term, Var] | None = None) -> BodyFormula:
         call = self._reveal_call(reveal, threaded)
+        if any(not v.is_anonymous for v in walk_term(reveal.literal) if type(v) is Var):
+            # the AP plan's bindings must not flow back into the deliberating goal
+            self.needs.add("isolate")
         if not reveal.repeats:
             return call
         # the same literal after relevance bound the trigger: revealed once (relevant-plans,
         # end-of-context), decided at run time because keys differ only by entry variables
-        same = [
-            BinOp("==", reveal.key, key)
-            if guard is None
-            else BinOp("&", guard, BinOp("==", reveal.key, key))
-            for key, guard in reveal.repeats
-        ]
+        entry = {v.name for v in self.entry}
+        same = []
+        for key, guard in reveal.repeats:
+            equal = BinOp("==", reveal.key, key)
+            if guard is None:
+                same.append(equal)
+            elif set(var_names(key)) <= entry:
+                # compare first: the relevance test binds a free event variable, which
+                # would make this plan's literal look like the earlier plan's
+                same.append(BinOp("&", equal, guard))
+            else:
+                same.append(BinOp("&", guard, equal))
         condition = same[0]
         for test in same[1:]:
             condition = BinOp("|", condition, test)

@@ -119,9 +119,11 @@ PROGRAMS = sorted((ROOT / "golden").glob("*/input.asl")) + sorted(
 )
 # Not compared: ap_block carries its own options (the direct run would use others);
 # multi_goal patrols forever by design; the SAR agents need their world and includes
-# (the experiments run them); unbound_arguments posts a goal with a free argument,
-# which reveals may bind (docs/approaches.md, known limits).
-LEFT_OUT = {"ap_block", "multi_goal", "sar_scout", "sar_rescuer", "unbound_arguments.asl"}
+# (the experiments run them).
+LEFT_OUT = {"ap_block", "multi_goal", "sar_scout", "sar_rescuer"}
+# docs/approaches.md, known limits: with individual relevant-plans a constant trigger
+# binds a free argument of the goal for the later plans
+LIMIT = ("unbound_arguments.asl", "individual", "relevant-plans")
 _BELIEF_GOAL = re.compile(r"\+!ap_on_(added|removed)_\w+\(([^\[]*)(\[.*\])?\)$")
 
 
@@ -145,6 +147,8 @@ def _cases() -> list:
         if path.parent.name in LEFT_OUT or path.name in LEFT_OUT:
             continue
         for options in all_valid_options():
+            if (path.name, options.mode, options.expiry) == LIMIT:
+                continue
             name = path.name if path.parent.name == "ap" else path.parent.name
             params.append(pytest.param(path, options, id=f"{name}-{options.describe()}"))
     return params
