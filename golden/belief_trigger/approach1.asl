@@ -10,4 +10,4 @@
 +!ap_on_added_alarm(V1)[rp].
 
 +?intruder(Z)[ap] <- camera(Z).
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

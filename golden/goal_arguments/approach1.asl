@@ -14,4 +14,4 @@
 +?sighting(W, _)[ap] <- ask_operator(W).
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, source(Source)|Others].
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

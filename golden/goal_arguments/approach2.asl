@@ -14,5 +14,6 @@
 +?sighting(W, _)[ap] <- ask_operator(W).
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, source(Source)|Others].
-+!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
++!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
+   <- for (X = X) { ?X[ap] }.
 +!update(X[ap(T)])[ap].

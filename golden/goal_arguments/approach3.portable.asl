@@ -22,7 +22,7 @@
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, l_1, source(Source)|Others].
 +!update(B, T)[ap] : ap_updated(B, T).
-+!update(B, T)[ap] <- .abolish(B); ?B[ap].
++!update(B, T)[ap] <- .abolish(B); for (B = B) { ?B[ap] }.
 ap_updated(B, 0) :- B.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.

@@ -23,4 +23,4 @@
 +?sighting(W, _)[ap] <- ask_operator(W).
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, l_1, source(Source)|Others].
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -21,4 +21,4 @@
 +?sighting(W, _)[ap] <- ask_operator(W).
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, l_1, source(Source)|Others].
-+!reveal(B)[ap] <- ?B[ap].
++!reveal(B)[ap] <- for (B = B) { ?B[ap] }.

@@ -14,4 +14,4 @@
 +?v(X)[ap] <- sense(v).
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, source(Source)|Others].
-+!reveal(B)[ap] <- ?B[ap].
++!reveal(B)[ap] <- for (B = B) { ?B[ap] }.

@@ -15,5 +15,6 @@
 +?v(X)[ap] <- sense(v).
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, source(Source)|Others].
-+!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
++!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
+   <- for (X = X) { ?X[ap] }.
 +!update(X[ap(T)])[ap].

@@ -16,4 +16,4 @@
 +?v(X)[ap] <- sense(v).
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, l_1, source(Source)|Others].
-+!reveal(B)[ap] <- ?B[ap].
++!reveal(B)[ap] <- for (B = B) { ?B[ap] }.

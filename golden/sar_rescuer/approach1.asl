@@ -109,4 +109,4 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
    <- !drop_buoy(N)[ap, source(Source)|Others].
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, source(Source)|Others].
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -113,4 +113,4 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
    <- !drop_buoy(N)[ap, l_1, source(Source)|Others].
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, l_1, source(Source)|Others].
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -113,5 +113,6 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
    <- !drop_buoy(N)[ap, l_1, source(Source)|Others].
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, l_1, source(Source)|Others].
-+!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
++!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
+   <- for (X = X) { ?X[ap] }.
 +!update(X[ap(T)])[ap].

@@ -114,7 +114,7 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, l_1, source(Source)|Others].
 +!update(B, T)[ap] : ap_updated(B, T).
-+!update(B, T)[ap] <- .abolish(B); ?B[ap].
++!update(B, T)[ap] <- .abolish(B); for (B = B) { ?B[ap] }.
 ap_updated(B, 0) :- B.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.

@@ -12,4 +12,4 @@
 +?damage(A, _)[ap] <- fly_over(A); take_picture(A).
 +!inspect(Area)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !inspect(Area)[ap, source(Source)|Others].
-+!reveal(X[ap(T)])[ap] <- ?X[ap].
++!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -14,5 +14,6 @@
 +?damage(A, _)[ap] <- fly_over(A); take_picture(A).
 +!inspect(Area)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !inspect(Area)[ap, l_1, source(Source)|Others].
-+!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
++!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
+   <- for (X = X) { ?X[ap] }.
 +!update(X[ap(T)])[ap].
