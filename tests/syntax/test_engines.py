@@ -64,8 +64,7 @@ def test_malformed_inputs_fail_at_the_same_place_under_both_engines(text: str) -
     lark = _outcome(parse_program, text, "lark")
     fast = _outcome(parse_program, text, "fast")
     assert fast[0] == "error"
-    assert [(line, column) for line, column, _ in lark[1]] == [
-        (line, column) for line, column, _ in fast[1]]
+    assert lark == fast  # every error: line, column and message
 
 
 @given(programs)
