@@ -125,16 +125,14 @@ def _as_branch(x: object) -> Body:
 
 
 class Builder:
-    """The rule methods; ``file`` and ``text`` are set for each parse."""
+    """The rule methods; ``start_text`` sets the text (and its line table) for each parse."""
 
     def __init__(self) -> None:
-        self.file = "<string>"
         self.text = ""
-        self.lines = SourceLines(self.file, self.text)
+        self.lines = SourceLines("<string>", "")
 
     def start_text(self, file: str, text: str) -> None:
         """Get ready to build the nodes of ``text`` (from ``file``)."""
-        self.file = file
         self.text = text
         self.lines = SourceLines(file, text)
 
@@ -429,7 +427,8 @@ class Builder:
 
     def string(self, c: list) -> String:
         tok = c[0]
-        return String(_unescape(tok[1][1:-1]), span=self.span(tok, tok))
+        # the same messages recur across plans: one string object per distinct value
+        return String(intern(_unescape(tok[1][1:-1])), span=self.span(tok, tok))
 
     def literal(self, c: list) -> Literal:
         namespace = None

@@ -74,6 +74,10 @@ class _Parser:
         # directly, and each state's shifts and gotos share one dictionary (terminal names
         # are upper case, nonterminals lower case), in a list indexed by state
         self.by_action = self.rules[::-1]
+        # operator text -> (terminal, one shared string): an AST keeps operators by the
+        # thousand, and a string per token would be a copy each
+        self.punctuation = {text: (name, text) for text, name in tables.punctuation.items()}
+        self.keywords = {text: (name, text) for text, name in tables.keywords.items()}
         self.table: list[dict[str, int]] = [
             {**tables.actions.get(state, {}), **tables.gotos.get(state, {})}
             for state in range(max(tables.actions) + 1)
@@ -84,8 +88,8 @@ class _Parser:
         ``BuildError``."""
         table = self.table
         rules = self.by_action
-        punctuation = self.tables.punctuation
-        keywords = self.tables.keywords
+        punctuation = self.punctuation
+        keywords = self.keywords
         scan = self.scan
         end_state = self.tables.ends[start]
         states = [self.tables.starts[start]]
@@ -103,18 +107,19 @@ class _Parser:
                 value = m.group(kind)
                 pos = end - len(value)
                 if kind == "P":
-                    kind = punctuation[value]
+                    kind, value = punctuation[value]
                     if kind not in row:
                         # `X--1`: take the longest operator the grammar accepts here
                         for k in range(len(value) - 1, 0, -1):
                             shorter = punctuation.get(value[:k])
-                            if shorter is not None and shorter in row:
-                                kind, value, end = shorter, value[:k], pos + k
+                            if shorter is not None and shorter[0] in row:
+                                kind, value = shorter
+                                end = pos + k
                                 break
                 elif kind == "ATOM":
                     keyword = keywords.get(value)
-                    if keyword is not None and keyword in row:
-                        kind = keyword
+                    if keyword is not None and keyword[0] in row:
+                        kind, value = keyword
                 token = (kind, value, pos)
                 pos = end
             else:
