@@ -165,3 +165,45 @@ def test_help_shows_examples() -> None:
     assert result.exit_code == 0
     assert "apxform --approach 3 agent.asl > out.asl" in result.stdout
     assert "--check" in result.stdout and "Exit status" in result.stdout
+
+
+def _project(tmp_path: Path, boss: str, options: str = "") -> Path:
+    (tmp_path / "scout.asl").write_text(AGENT)
+    (tmp_path / "boss.asl").write_text(boss)
+    (tmp_path / "p.mas2j").write_text(
+        f"MAS p {{\n  agents: scout{options}; boss;\n"
+        "  directives: apply_ap = active_perception.Directive2;\n}\n"
+    )
+    return tmp_path / "p.mas2j"
+
+
+def _entry_plan_written(project: Path, *flags: str) -> bool:
+    build = project.parent / "build"
+    result = invoke("--mas2j", str(project), "--out-dir", str(build), *flags)
+    assert result.exit_code == 0, result.stderr
+    return "+!g[source(Source)|Others]" in (build / "scout.asl").read_text()
+
+
+def test_mas2j_entry_plan_only_when_an_agent_of_the_project_may_send_the_goal(
+    tmp_path: Path,
+) -> None:
+    quiet = _project(tmp_path, "!start.\n+!start <- .send(scout, achieve, other).\n")
+    assert not _entry_plan_written(quiet)
+    assert _entry_plan_written(quiet, "--entry-plans", "always")
+
+
+def test_mas2j_entry_plan_kept_for_a_sent_goal(tmp_path: Path) -> None:
+    assert _entry_plan_written(_project(tmp_path, "+!start <- .send(scout, achieve, g).\n"))
+
+
+def test_mas2j_entry_plan_kept_for_a_goals_option_of_the_project(tmp_path: Path) -> None:
+    project = _project(tmp_path, "+!start <- true.\n", options=' [goals="g, h(1)"]')
+    assert _entry_plan_written(project)
+
+
+def test_entry_plans_never_gives_the_thesis_shape_and_warns(agent: Path) -> None:
+    result = invoke("--approach", "2", "--entry-plans", "never", str(agent))
+    assert result.exit_code == 0
+    assert "source(Source)" not in result.stdout
+    assert "goals sent by other agents" in result.stderr
+    assert "source(Source)" in invoke("--approach", "2", str(agent)).stdout

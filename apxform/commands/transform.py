@@ -93,6 +93,15 @@ def _option(name: str) -> click.Option:
     help="freshness check: active_perception.isUpdated, or pure AgentSpeak for stock Jason",
 )
 @click.option(
+    "--entry-plans",
+    type=click.Choice(("auto", "always", "never")),
+    default="auto",
+    show_default=True,
+    help="bare entry plans for goals posted without ap (.send achieve, !G): auto adds them "
+    "where some agent may post so (every goal without --mas2j); never gives the thesis's "
+    "exact shapes",
+)
+@click.option(
     "-o", "--output", type=click.Path(dir_okay=False, allow_dash=True), help="output file"
 )
 @click.option("--out-dir", type=click.Path(file_okay=False), help="write each output here")
@@ -135,6 +144,7 @@ class Request(NamedTuple):
     expiry: str | None
     order: str | None
     runtime: str
+    entry_plans: str
     output: str | None
     out_dir: str | None
     in_place: bool
@@ -170,8 +180,11 @@ def run(request: Request) -> int:
                 options = project_options
         else:
             jobs = _jobs(r.files, r.output, r.out_dir, r.in_place, r.check or r.show_diff)
+        programs = [_parse_one(job, r.include_paths, sources) for job in jobs]
+        project = _project_posts(programs, r.mas2j, sources) if r.mas2j is not None else None
         outputs = [
-            _rewrite_one(job, options, r.runtime, r.include_paths, sources, r.quiet) for job in jobs
+            _rewrite_one(job, program, options, r, project, sources)
+            for job, program in zip(jobs, programs)
         ]
         if r.mas2j is not None and r.out_dir is not None:
             outputs.extend(_included_copies(r.mas2j, r.out_dir, jobs, sources))
@@ -237,11 +250,9 @@ def _jobs(
     return jobs
 
 
-def _rewrite_one(job: Job, options, runtime: str, include_paths, sources, quiet: bool) -> Output:
-    from apxform.directives import rewrite
+def _parse_one(job: Job, include_paths: tuple[str, ...], sources: dict[str, str]):
     from apxform.syntax.includes import read_source, resolve_includes
     from apxform.syntax.parser import parse_program
-    from apxform.syntax.printer import print_program
 
     if job.source == "-":
         text, file = sys.stdin.read(), "<stdin>"
@@ -254,10 +265,46 @@ def _rewrite_one(job: Job, options, runtime: str, include_paths, sources, quiet:
         program, include_paths, () if file == "<stdin>" else (os.path.realpath(file),)
     )
     _collect_sources(program, sources)
-    result = rewrite(program, options, runtime)
-    if not quiet:
+    return program
+
+
+def _rewrite_one(job: Job, program, options, request: Request, project, sources) -> Output:
+    from apxform.directives import rewrite
+    from apxform.syntax.printer import print_program
+
+    result = rewrite(
+        program, options, request.runtime, entry_plans=request.entry_plans, project=project
+    )
+    if not request.quiet:
         _report(result.diagnostics, sources)
     return Output(job, print_program(result.program))
+
+
+def _project_posts(programs: list, mas2j: str, sources: dict[str, str]):
+    """What the project's agents may post without ``ap``: their sends, variable goal posts,
+    and the initial goals of their ``goals="..."`` options (Jason adds those unannotated)."""
+    from apxform.directives import BarePosts, agent_bare_posts
+    from apxform.directives.posts import goal_key
+    from apxform.syntax.ast import ListTerm, Literal
+    from apxform.syntax.mas2j import parse_mas2j
+    from apxform.syntax.parser import parse_term
+
+    posts = BarePosts()
+    for program in programs:
+        posts = posts.union(agent_bare_posts(program))
+    goals = set()
+    for agent in parse_mas2j(sources[mas2j], mas2j).agents:
+        text = agent.options.get("goals")
+        if text is None:
+            continue
+        listed = parse_term(f"[{text}]", f"{mas2j} (goals of {agent.name})")
+        assert isinstance(listed, ListTerm)
+        for goal in listed.items:
+            if isinstance(goal, Literal):
+                goals.add(goal_key(goal))
+            else:
+                return BarePosts(posts.goals, True)
+    return posts.union(BarePosts(frozenset(goals)))
 
 
 def _collect_sources(program, sources: dict[str, str]) -> None:

@@ -5,7 +5,8 @@ wherever they are: plan bodies, ``if``/``elif``/``else``/``while``/``for``
 bodies, ``|&|``/``|||`` branches, plan terms given as arguments
 (``.add_plan({+!h <- !g})``) and initial goals. Goals that arrive without the
 annotation (``.send(A, achieve, g)``, ``!G``) are caught by the bare entry plan
-of :mod:`apxform.directives.shapes` instead.
+of :mod:`apxform.directives.shapes` instead; :func:`bare_posts` finds where a
+program may post such goals, for ``entry_plans`` (docs/approaches.md).
 
 >>> from apxform.syntax.parser import parse_body
 >>> from apxform.syntax.printer import print_term
@@ -19,11 +20,14 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator
+from typing import NamedTuple
 
 from apxform.directives.terms import relit, with_annots
 from apxform.syntax.ast import (
     Body,
     BodyLiteral,
+    Directive,
+    DirectiveBlock,
     For,
     Fork,
     If,
@@ -31,8 +35,11 @@ from apxform.syntax.ast import (
     ListTerm,
     Literal,
     Plan,
+    Program,
     Rule,
+    Span,
     Trigger,
+    Var,
     While,
 )
 
@@ -129,6 +136,158 @@ def goal_posts(node: object) -> Iterator[Literal]:
     elif kind is ListTerm:
         for item in node.items:
             yield from goal_posts(item)
+
+
+#: internal actions after which a goal may arrive that no pass annotated: ``tellHow`` and
+#: ``askHow`` add plans at run time, a created agent's source is not known
+_ANY_GOAL_PERFORMATIVES = frozenset({"tellHow", "askHow"})
+
+
+class BarePost(NamedTuple):
+    """A place that may post a goal without ``ap``: ``goal`` is its key, None for any goal."""
+
+    goal: tuple[bool, str, int] | None
+    what: str
+    span: Span | None
+
+
+class BarePosts(NamedTuple):
+    """Goals some agent may post without ``ap``: by key, or any goal at all."""
+
+    goals: frozenset[tuple[bool, str, int]] = frozenset()
+    any_goal: bool = False
+
+    def reach(self, key: tuple[bool, str, int]) -> bool:
+        """Whether a post of ``key`` may arrive without ``ap``."""
+        return self.any_goal or key in self.goals
+
+    def union(self, other: BarePosts) -> BarePosts:
+        """Both sets of posts: an agent of a project receives what any agent sends."""
+        return BarePosts(self.goals | other.goals, self.any_goal or other.any_goal)
+
+
+def collect_bare_posts(posts: list[BarePost]) -> BarePosts:
+    """The :class:`BarePosts` summary of located ``posts``."""
+    goals = frozenset(p.goal for p in posts if p.goal is not None)
+    return BarePosts(goals, any(p.goal is None for p in posts))
+
+
+def bare_posts(plans: list[Plan]) -> list[BarePost]:
+    """Every place in ``plans`` that may post a goal the rewrite cannot annotate.
+
+    ``!G``/``!!G`` with a variable goal; ``.send``/``.broadcast`` of ``achieve``
+    (the receiver gets ``g[source(me)]``), with a variable performative or
+    content counting as any goal; ``tellHow``/``askHow`` messages, ``.add_plan``
+    of a string or variable and ``.create_agent`` (plans or agents the rewrite
+    never sees). Sound, not exact: a post found here may never run.
+    """
+    found: list[BarePost] = []
+    for plan in plans:
+        _bare_in(plan.body, found)
+        for sub in plan.subplans or ():
+            _bare_in(sub.body, found)
+    return found
+
+
+def _bare_in(node: object, found: list[BarePost]) -> None:
+    kind = type(node)
+    if kind is Body:
+        for formula in node.formulas:
+            _bare_in(formula, found)
+    elif kind is BodyLiteral:
+        term = node.term
+        if node.op in ("!", "!!") and type(term) is Var:
+            found.append(BarePost(None, f"{node.op}{term.name}", node.span))
+        elif node.op == "" and type(term) is Literal:
+            _bare_action(term, node.span, found)
+        if type(term) is Literal:
+            for arg in term.args:
+                _bare_in(arg, found)
+    elif kind is If:
+        for _, body in node.branches:
+            _bare_in(body, found)
+        if node.else_body is not None:
+            _bare_in(node.else_body, found)
+    elif kind is While or kind is For:
+        _bare_in(node.body, found)
+    elif kind is Fork:
+        for body in node.branches:
+            _bare_in(body, found)
+    elif kind is Plan:
+        _bare_in(node.body, found)
+    elif kind is Literal:
+        for arg in node.args:
+            _bare_in(arg, found)
+    elif kind is ListTerm:
+        for item in node.items:
+            _bare_in(item, found)
+
+
+def _bare_action(action: Literal, span: Span | None, found: list[BarePost]) -> None:
+    name, args = action.functor, action.args
+    if name == ".send" and len(args) >= 3:
+        performative, content = args[1], args[2]
+    elif name == ".broadcast" and len(args) >= 2:
+        performative, content = args[0], args[1]
+    elif name == ".add_plan" and args:
+        plans = args[0].items if type(args[0]) is ListTerm else (args[0],)
+        # a plan term's posts are annotated like any body's; a string's are not
+        if any(type(p) is not Plan for p in plans) or (
+            type(args[0]) is ListTerm and args[0].tail is not None
+        ):
+            found.append(BarePost(None, ".add_plan", span))
+        return
+    elif name == ".create_agent":
+        found.append(BarePost(None, ".create_agent", span))
+        return
+    else:
+        return
+    if type(performative) is not Literal:
+        found.append(BarePost(None, name, span))
+    elif performative.functor in _ANY_GOAL_PERFORMATIVES:
+        found.append(BarePost(None, f"{name} {performative.functor}", span))
+    elif performative.functor == "achieve":
+        contents = content.items if type(content) is ListTerm else (content,)
+        if type(content) is ListTerm and content.tail is not None:
+            found.append(BarePost(None, f"{name} achieve", span))
+        for goal in contents:
+            key = goal_key(goal) if type(goal) is Literal else None
+            found.append(BarePost(key, f"{name} achieve", span))
+
+
+def agent_bare_posts(program: Program) -> BarePosts:
+    """What one agent program (its included files too) may post without ``ap``."""
+    return collect_bare_posts(program_bare_posts(program))
+
+
+def program_bare_posts(program: Program) -> list[BarePost]:
+    """The located :func:`bare_posts` of a program, and every goal post of its included
+    files: those files are not rewritten, so their ``!g`` arrives without ``ap``."""
+    found: list[BarePost] = []
+
+    def walk(items: tuple, included: bool) -> None:
+        for item in items:
+            kind = type(item)
+            if kind is Plan:
+                found.extend(bare_posts([item]))
+                if included:
+                    found.extend(
+                        BarePost(goal_key(post), "a goal post in an included file", post.span)
+                        for post in goal_posts(item)
+                    )
+            elif kind is InitialGoal and included:
+                found.append(
+                    BarePost(
+                        goal_key(item.literal), "an initial goal in an included file", item.span
+                    )
+                )
+            elif kind is DirectiveBlock:
+                walk(item.items, included)
+            elif kind is Directive and item.included is not None:
+                walk(item.included.items, True)
+
+    walk(program.items, False)
+    return found
 
 
 def rewrite_initial_goal(goal: InitialGoal, entry: EntryAnnots) -> InitialGoal:

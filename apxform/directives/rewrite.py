@@ -21,9 +21,12 @@ from typing import NamedTuple
 
 from apxform.directives.options import CHOICES, InvalidOptions, Options
 from apxform.directives.posts import (
+    BarePosts,
     EntryAnnots,
+    collect_bare_posts,
     goal_key,
     goal_posts,
+    program_bare_posts,
     rewrite_goal_posts,
     rewrite_initial_goal,
 )
@@ -69,6 +72,8 @@ _FAILURE_ANNOTS = frozenset(
 _LABEL = "l_"
 #: directive blocks that delimit what is rewritten: ours, and the Java library's name
 _BLOCKS = ("ap", "apply_ap")
+#: values of ``entry_plans``: when an AP goal gets its bare entry plan
+ENTRY_PLANS = ("auto", "always", "never")
 
 
 @dataclass(frozen=True, slots=True)
@@ -112,12 +117,24 @@ class _Scope(NamedTuple):
 
 
 def rewrite(
-    program: Program, options: Options | None = None, runtime: str = "internal-action"
+    program: Program,
+    options: Options | None = None,
+    runtime: str = "internal-action",
+    *,
+    entry_plans: str = "auto",
+    project: BarePosts | None = None,
 ) -> RewriteResult:
     """Rewrite ``program`` so a plain Jason cycle performs active perception.
 
     ``options`` None means: take them from the program's ``{ begin ap(N) }``
     blocks; ``{ apply_ap }`` and a program without directives need ``options``.
+    ``entry_plans`` says which AP goals get the bare entry plan that catches a
+    goal posted without ``ap``: ``always``; ``never`` (the thesis's exact shapes,
+    with a warning for each post that then reaches no plan); ``auto`` (default):
+    a goal this program may post without ``ap`` and, when ``project`` (what the
+    other agents may post, e.g. :func:`~apxform.directives.posts.agent_bare_posts`
+    over a ``.mas2j`` project) is given, one they may send; without ``project``
+    the other agents are unknown, so every goal.
     Raises :class:`DiagnosticError` for invalid options, input that already
     contains generated plans, and AP contexts that cannot be rewritten.
 
@@ -129,6 +146,8 @@ def rewrite(
     """
     if runtime not in RUNTIMES:
         raise DiagnosticError([error(f"runtime must be one of {', '.join(RUNTIMES)}", None)])
+    if entry_plans not in ENTRY_PLANS:
+        raise DiagnosticError([error(f"entry_plans must be one of {', '.join(ENTRY_PLANS)}", None)])
     if options is not None:
         _valid(options, None)
     # The rewrite makes many small acyclic nodes; with the cyclic collector on, its
@@ -136,7 +155,7 @@ def rewrite(
     collecting = gc.isenabled()
     gc.disable()
     try:
-        return _Rewrite(program, options, runtime).run()
+        return _Rewrite(program, options, runtime, entry_plans, project).run()
     finally:
         if collecting:
             gc.enable()
@@ -150,10 +169,19 @@ def _valid(options: Options, span: Span | None) -> Options:
 
 
 class _Rewrite:
-    def __init__(self, program: Program, options: Options | None, runtime: str) -> None:
+    def __init__(
+        self,
+        program: Program,
+        options: Options | None,
+        runtime: str,
+        entry_plans: str = "auto",
+        project: BarePosts | None = None,
+    ) -> None:
         self.program = program
         self.options = options
         self.runtime = runtime
+        self.entry_plans = entry_plans
+        self.project = project
         self.diagnostics: list[Diagnostic] = []
         self.index: dict[int, int] = {}
         self.all_plans: list[Plan] = []
@@ -228,6 +256,7 @@ class _Rewrite:
                     groups.add(_group_key(original))
         self._refuse_outside(owner, groups, errors)
         self._refuse_included(owner, errors)
+        self._choose_entry_plans(shapes)
         self.catch_all = catch_all = self._variable_goal_plans(shapes, errors)
         if catch_all:
             # a +!G plan after a goal's plans would take the goal's bare events (they
@@ -241,6 +270,42 @@ class _Rewrite:
         items, provenance = self._emit(kept, shapes, owner, entry)
         program = Program(tuple(items), self.program.file, self.program.source)
         return RewriteResult(program, self.diagnostics, tuple(provenance))
+
+    def _choose_entry_plans(self, shapes: dict[tuple, GoalShape]) -> None:
+        """Drop the bare entry plans ``entry_plans`` does not keep (docs/approaches.md)."""
+        if self.entry_plans == "always":
+            return
+        posts = program_bare_posts(self.program)
+        if self.entry_plans == "auto":
+            local = collect_bare_posts(posts)
+            for key, shape in shapes.items():
+                if not (self.project is None or local.reach(key) or self.project.reach(key)):
+                    shape.tail = []
+            return
+        goals = [key for key, shape in shapes.items() if shape.tail]
+        for key in goals:
+            shapes[key].tail = []
+        if not goals:
+            return
+        for post in posts:
+            if post.goal is None or post.goal in goals:
+                what = "any goal" if post.goal is None else f"goal {_show(post.goal)}"
+                self.diagnostics.append(
+                    warning(
+                        f"with entry plans 'never', {post.what} may post {what} without "
+                        "ap: no rewritten plan is relevant to it",
+                        post.span,
+                        notes=("use --entry-plans auto (the default) or always",),
+                    )
+                )
+        names = ", ".join(_show(key) for key in goals)
+        self.diagnostics.append(
+            warning(
+                f"with entry plans 'never', goals sent by other agents "
+                f"(.send(A, achieve, ...)) do not reach the rewritten plans of {names}",
+                Span(self.program.file, 0, 0, 1, 1, 1, 1),
+            )
+        )
 
     def _refuse_generated(self) -> None:
         for plan in self.all_plans:

@@ -17,7 +17,7 @@ Vocabulary (AP-SEMANTICS.md section 5, thesis listings 3.12 and 3.14):
 - a plan whose trigger is not ``+!g(X1,...,Xn)`` with distinct variables reveals
   inside ``for (g(V1,...) = g(t1,...)) { ... }``, so its reveals happen only when
   it is relevant, with the bindings of its trigger, without binding the event;
-- every goal also gets a bare entry plan so that a goal posted without ``ap``
+- a goal may also get a bare entry plan (``entry_plans``) so that a goal posted without ``ap``
   (``.send(A, achieve, g)``, ``!G``) still reaches the rewritten plans.
 
 ``docs/approaches.md`` shows each shape before and after.

@@ -2,18 +2,23 @@
 
 from __future__ import annotations
 
-from apxform.directives import Options, RewriteResult, rewrite
+from apxform.directives import BarePosts, Options, RewriteResult, rewrite
 from apxform.syntax.ast import Plan, Program
 from apxform.syntax.parser import parse_program
 from apxform.syntax.printer import print_program
 
 
 def run(
-    source: str, approach: int | Options = 3, runtime: str = "internal-action"
+    source: str,
+    approach: int | Options = 3,
+    runtime: str = "internal-action",
+    entry_plans: str = "auto",
+    project: BarePosts | None = None,
 ) -> RewriteResult:
     """Rewrite ``source`` with an approach number or explicit options."""
     options = Options.preset(approach) if isinstance(approach, int) else approach
-    return rewrite(parse_program(source, "agent.asl"), options, runtime)
+    program = parse_program(source, "agent.asl")
+    return rewrite(program, options, runtime, entry_plans=entry_plans, project=project)
 
 
 def text(source: str, approach: int | Options = 3, runtime: str = "internal-action") -> str:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from apxform.directives import Options, all_valid_options, rewrite
+from apxform.directives import BarePosts, Options, agent_bare_posts, all_valid_options, rewrite
 from apxform.syntax.errors import DiagnosticError
 from apxform.syntax.parser import parse_program
 from apxform.syntax.printer import print_program
@@ -70,6 +70,76 @@ def test_goal_sent_by_another_agent_enters_through_the_bare_entry_plan() -> None
     assert len(bare) == 1
     assert print_term(bare[0].trigger) == "+!g(X)[source(Source)|Others]"
     assert print_term(bare[0].body) == "!g(X)[ap, source(Source)|Others]"
+
+
+def _has_bare_entry(result) -> bool:
+    return any(p.context is not None and "Others" in repr(p.context) for p in plans(result.program))
+
+
+G_AGENT = "!g.\n+!g : b[ap] <- a.\n" + AP_PLANS
+
+
+def test_entry_plans_never_gives_no_bare_entry_and_warns_at_each_post_that_misses_the_plans() -> (
+    None
+):
+    source = G_AGENT + "+!h <- !G; .send(x, achieve, g); .broadcast(achieve, other).\n"
+    result = run(source, 2, entry_plans="never")
+    assert not _has_bare_entry(result)
+    located = [(d.span.line, d.span.column) for d in result.diagnostics]
+    # !G (any goal) and the .send of g; the broadcast of a non-AP goal is harmless
+    assert located == [(5, 8), (5, 12), (1, 1)]
+    assert "other agents" in result.diagnostics[-1].message
+
+
+def test_entry_plans_auto_without_a_project_keeps_the_entry_other_agents_are_unknown() -> None:
+    assert _has_bare_entry(run(G_AGENT, 2))
+
+
+def test_entry_plans_auto_in_a_project_where_nobody_posts_the_goal_bare_omits_it() -> None:
+    nobody = BarePosts(frozenset({(False, "other", 0)}))
+    result = run(G_AGENT, 3, project=nobody)
+    assert not _has_bare_entry(result)
+    assert result.diagnostics == []
+
+
+@pytest.mark.parametrize(
+    "post",
+    [
+        "+!h <- .send(x, achieve, g).",
+        "+!h <- .send(x, achieve, [other, g]).",
+        "+!h <- .send(x, achieve, G).",
+        "+!h <- .send(x, P, g).",
+        "+!h <- .broadcast(achieve, g).",
+        "+!h <- !!G.",
+        '+!h <- .add_plan("+!k <- !g").',
+        "+!h <- .send(x, tellHow, P).",
+        '+!h <- .create_agent(bob, "bob.asl").',
+        "+!h <- if (c) { for (.member(G, [g])) { !G } }.",
+    ],
+)
+def test_entry_plans_auto_keeps_the_entry_when_the_program_may_post_the_goal_bare(
+    post: str,
+) -> None:
+    assert _has_bare_entry(run(G_AGENT + post + "\n", 2, project=BarePosts()))
+
+
+def test_entry_plans_auto_keeps_the_entry_when_another_agent_of_the_project_sends_it() -> None:
+    sender = agent_bare_posts(parse_program("+!s <- .send(ag, achieve, g(1)).", "boss.asl"))
+    assert sender.goals == {(False, "g", 1)}
+    source = "+!g(X) : b[ap] <- a(X).\n" + AP_PLANS
+    assert _has_bare_entry(run(source, 2, project=sender))
+    assert not _has_bare_entry(run(G_AGENT, 2, project=sender))  # g/0 is another goal
+
+
+def test_entry_plans_auto_keeps_the_entry_for_goals_posted_by_an_included_file(tmp_path) -> None:
+    from apxform.syntax.includes import resolve_includes
+
+    (tmp_path / "lib.asl").write_text("+!start <- !g.\n")
+    main = tmp_path / "main.asl"
+    source = '{ include("lib.asl") }\n' + G_AGENT
+    program = resolve_includes(parse_program(source, str(main)), (), (str(main),))
+    result = rewrite(program, Options.preset(2), project=BarePosts())
+    assert _has_bare_entry(result)
 
 
 # ---------------------------------------------------------------- failure handling

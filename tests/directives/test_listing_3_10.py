@@ -1,4 +1,8 @@
-"""AP-SEMANTICS.md section 5, first rule: listing 3.10 under approaches 2 and 3."""
+"""AP-SEMANTICS.md section 5, first rule: listing 3.10 under approaches 2 and 3.
+
+APPROACH_2 and APPROACH_3 (with AP_PLANS and UPDATE_PLANS) are the expected
+outputs of issue 3, plan for plan; ``entry_plans="never"`` gives exactly them.
+"""
 
 from __future__ import annotations
 
@@ -18,8 +22,8 @@ UPDATE_PLANS = """
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].
 +!update(X[ap(T)])[ap].
 """
-# The one plan apxform adds to the thesis's shapes: goals that arrive without `ap`
-# (from .send(A, achieve, g) or !G) enter the rewritten plans through it.
+# The one plan apxform adds to the thesis's shapes unless entry_plans="never": goals
+# that arrive without `ap` (from .send(A, achieve, g) or !G) enter the plans through it.
 BARE_2 = """
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, source(Source)|Others].
@@ -42,24 +46,32 @@ APPROACH_3 = """
 """
 
 
-def test_listing_3_10_approach_2_gives_listing_3_12_shape() -> None:
-    result = run(LISTING, 2)
-    assert result.program.items == items_of(APPROACH_2 + AP_PLANS + BARE_2 + UPDATE_PLANS)
-    assert result.diagnostics == []
+def test_listing_3_10_approach_2_gives_exactly_listing_3_12_shape_without_entry_plans() -> None:
+    result = run(LISTING, 2, entry_plans="never")
+    assert result.program.items == items_of(APPROACH_2 + AP_PLANS + UPDATE_PLANS)
 
 
-def test_listing_3_10_approach_3_gives_listing_3_14_shape() -> None:
-    result = run(LISTING, 3)
-    assert result.program.items == items_of(APPROACH_3 + AP_PLANS + BARE_3 + UPDATE_PLANS)
+def test_listing_3_10_approach_3_gives_exactly_listing_3_14_shape_without_entry_plans() -> None:
+    result = run(LISTING, 3, entry_plans="never")
+    assert result.program.items == items_of(APPROACH_3 + AP_PLANS + UPDATE_PLANS)
 
 
-def test_listing_3_10_the_issue_plans_come_in_order_with_only_the_bare_entry_added() -> None:
+def test_listing_3_10_without_entry_plans_warns_only_that_other_agents_goals_are_lost() -> None:
+    # listing 3.10 posts no goal without ap itself: one general warning, at the file
+    messages = [d.message for d in run(LISTING, 2, entry_plans="never").diagnostics]
+    assert len(messages) == 1
+    assert "goals sent by other agents" in messages[0] and "g/0" in messages[0]
+
+
+def test_listing_3_10_by_default_adds_only_the_bare_entry_before_the_update_plans() -> None:
+    # a single file: the other agents are unknown, so a goal sent by one must still arrive
     for approach, expected, bare in ((2, APPROACH_2, BARE_2), (3, APPROACH_3, BARE_3)):
-        output = list(run(LISTING, approach).program.items)
-        bare_plan = items_of(bare)[0]
-        assert output.count(bare_plan) == 1
-        output.remove(bare_plan)
-        assert tuple(output) == items_of(expected + AP_PLANS + UPDATE_PLANS)
+        result = run(LISTING, approach)
+        assert result.program.items == items_of(expected + AP_PLANS + bare + UPDATE_PLANS)
+        assert result.diagnostics == []
+        assert run(LISTING, approach, entry_plans="always").program.items == (
+            result.program.items
+        )
 
 
 def test_listing_3_10_rp_contexts_have_no_ap_annotations() -> None:
