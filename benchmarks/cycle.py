@@ -90,7 +90,7 @@ def main() -> None:
     """Print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=100_000, help="iterations per program")
-    parser.add_argument("--repeat", type=int, default=3, help="runs per program (best is kept)")
+    parser.add_argument("--repeat", type=int, default=5, help="runs per program (best is kept)")
     parser.add_argument("--memory", action="store_true", help="also measure memory of (a) at 1e5 and 1e6")
     args = parser.parse_args()
     sys.setrecursionlimit(100_000)

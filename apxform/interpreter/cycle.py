@@ -349,16 +349,6 @@ class Agent:
         """A body literal ready to become an event or belief: exported, ``source(self)`` added."""
         if type(t) is Struct and not t.annots and t.atail is None:
             # the common case (``!g(X+1)``, ``+b(X)``): build the literal in one go
-            if len(t.args) == 1:
-                a = t.args[0]
-                if type(a) is Expr:
-                    x = a.left
-                    if type(x) is Var:
-                        x = b.get(x, x)
-                    y = a.right
-                    if type(x) is float and type(y) is float and a.op == "+":
-                        # ``g(N + 1)``: no generic evaluation, no argument list
-                        return make_struct(t.functor, (x + y,), _SELF_ANNOTS, t.neg, t.ns, True)
             args = []
             ground = True
             for a in t.args:
@@ -543,15 +533,17 @@ class Agent:
         """Relevant and applicable plans: the replaceable step (:class:`OptionSelection`)."""
         lit = event.literal
         selection = self.selection
-        if lit.__class__ is Struct and lit.functor == "kqml_received" and event.type == "achieve":
-            return selection.first_applicable(
-                self, event, self.builtin_pl.candidates(event.op, event.type, event.literal))
-        if selection.__class__ is OptionSelection:
-            # Jason's own selection: one library lookup, nothing to choose from is decided here
-            plans = self.pl.candidates(event.op, event.type, lit)
-            if not plans:
-                return NO_RELEVANT
-            return selection.first_applicable(self, event, plans)
+        if lit.__class__ is Struct:
+            if lit.functor == "kqml_received" and event.type == "achieve":
+                return selection.first_applicable(
+                    self, event, self.builtin_pl.candidates(event.op, event.type, lit))
+            pl = self.pl
+            if selection.__class__ is OptionSelection and not pl.var_plans:
+                # Jason's own selection: one library lookup, nothing to choose from decided here
+                plans = pl.index.get((event.op, event.type, lit.neg, lit.ns, lit.functor, len(lit.args)))
+                if not plans:
+                    return NO_RELEVANT
+                return selection.first_applicable(self, event, plans)
         return selection.select(self, event)
 
     def _apply_selection(self, event: Event, selection: Selection) -> None:
@@ -997,6 +989,27 @@ def constant_literal(t: Term) -> Struct | None:
 
 _META_REASONS = {"internal_action": "ia_failed"}
 """Meta-event reasons that differ from the failure's ``error`` (Jason passes ``ia_failed``)."""
+
+
+def successor_builder(t: Term) -> Callable[[dict], Struct | None] | None:
+    """For a goal ``g(N + k)`` or ``g(N - k)`` (no annotations, ``k`` a number): a function
+    building what :meth:`Agent.prepare` builds when ``N`` is bound to a number, None otherwise
+    (the caller then prepares the general way)."""
+    if type(t) is not Struct or t.annots or t.atail is not None or len(t.args) != 1:
+        return None
+    a = t.args[0]
+    if type(a) is not Expr or a.op not in ("+", "-") or type(a.left) is not Var or type(a.right) is not float:
+        return None
+    var, k = a.left, a.right if a.op == "+" else -a.right
+    functor, neg, ns = t.functor, t.neg, t.ns
+
+    def build(b: dict) -> Struct | None:
+        x = b.get(var)
+        if type(x) is float:
+            return make_struct(functor, (x + k,), _SELF_ANNOTS, neg, ns, True)
+        return None
+
+    return build
 
 
 def _is_ap(a: Term) -> bool:

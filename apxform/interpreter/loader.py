@@ -340,6 +340,15 @@ def compile_context(ctx: Term) -> Any:
     if n == 1 and type(conjuncts[0]) is tuple and conjuncts[0][0] == "<" and type(conjuncts[0][1]) is Var:
         # the commonest context of all, ``N < L``: no search, no trail
         _, var, limit = conjuncts[0]
+        if type(limit) is float:
+
+            def below(b: dict) -> bool:
+                x = b.get(var, var)
+                if type(x) is float:
+                    return x < limit
+                return run(b)
+
+            return below
 
         def less(b: dict) -> bool:
             x = b.get(var, var)

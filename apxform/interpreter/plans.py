@@ -91,8 +91,9 @@ class PlanLibrary:
 
     def __init__(self) -> None:
         self.plans: list[Plan] = []
-        self._index: dict[tuple[Any, ...], list[Plan]] = {}
-        self._var_plans: dict[tuple[str, str], list[Plan]] = {}
+        # by trigger key, and the variable-trigger plans by (op, type); read, never written, outside
+        self.index: dict[tuple[Any, ...], list[Plan]] = {}
+        self.var_plans: dict[tuple[str, str], list[Plan]] = {}
         self._counter = 0
         self.has_meta_plans = False
         self.has_atomic = False
@@ -107,9 +108,9 @@ class PlanLibrary:
             self.plans.insert(0, plan)
         key = plan.key
         if key is None:
-            bucket = self._var_plans.setdefault((plan.op, plan.type), [])
+            bucket = self.var_plans.setdefault((plan.op, plan.type), [])
         else:
-            bucket = self._index.setdefault(key, [])
+            bucket = self.index.setdefault(key, [])
         if at_end:
             bucket.append(plan)
         else:
@@ -123,7 +124,7 @@ class PlanLibrary:
         """Remove a plan."""
         self.plans.remove(plan)
         key = plan.key
-        bucket = self._index.get(key) if key is not None else self._var_plans.get((plan.op, plan.type))
+        bucket = self.index.get(key) if key is not None else self.var_plans.get((plan.op, plan.type))
         if bucket is not None:
             bucket.remove(plan)
 
@@ -138,10 +139,10 @@ class PlanLibrary:
         """Plans whose trigger may unify with the event, in library order."""
         if type(lit) is not Struct:
             return [p for p in self.plans if p.op == op and p.type == type_]
-        specific = self._index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args)))
-        if not self._var_plans:
+        specific = self.index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args)))
+        if not self.var_plans:
             return specific or _EMPTY
-        var_plans = self._var_plans.get((op, type_))
+        var_plans = self.var_plans.get((op, type_))
         if not var_plans:
             return specific or _EMPTY
         if not specific:
@@ -152,9 +153,9 @@ class PlanLibrary:
         """True when some plan may be relevant (Jason's hasCandidatePlan)."""
         if type(lit) is not Struct:
             return any(p.op == op and p.type == type_ for p in self.plans)
-        if self._index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args))):
+        if self.index.get((op, type_, lit.neg, lit.ns, lit.functor, len(lit.args))):
             return True
-        return bool(self._var_plans) and bool(self._var_plans.get((op, type_)))
+        return bool(self.var_plans) and bool(self.var_plans.get((op, type_)))
 
 
 def _order(p: Plan) -> int:

@@ -10,7 +10,14 @@ from __future__ import annotations
 
 from typing import Any
 
-from apxform.interpreter.cycle import Agent, Event, IntendedMeans, Intention, constant_literal
+from apxform.interpreter.cycle import (
+    Agent,
+    Event,
+    IntendedMeans,
+    Intention,
+    constant_literal,
+    successor_builder,
+)
 from apxform.interpreter.plans import Node
 from apxform.interpreter.solve import IAContext, first_solution, rename, solve
 from apxform.interpreter.terms import Struct, Term, format_term
@@ -34,13 +41,15 @@ class Step:
 
 class GoalStep(Step):
     """A step posting a goal: ``ready`` is the prepared literal when it never changes
-    (a ground goal without annotations, such as ``!count``), built once at load time."""
+    (a ground goal without annotations, such as ``!count``), built once at load time;
+    ``build`` makes ``g(N + k)`` from a bound number ``N`` (None: :meth:`Agent.prepare`)."""
 
-    __slots__ = ("ready",)
+    __slots__ = ("build", "ready")
 
     def __init__(self, term: Term, span: Any = None) -> None:
         super().__init__(term, span)
         self.ready = constant_literal(term)
+        self.build = successor_builder(term)
 
 
 class Achieve(GoalStep):
@@ -49,7 +58,8 @@ class Achieve(GoalStep):
     __slots__ = ()
 
     def run(self, ag: Agent, intn: Intention, im: IntendedMeans, node: Node) -> None:
-        lit = self.ready or ag.prepare(self.term, im.unif)
+        build = self.build
+        lit = self.ready or (build and build(im.unif)) or ag.prepare(self.term, im.unif)
         im.waiting = lit
         intn.wait = "event"
         ag.add_event(Event("+", "achieve", lit, intn))
@@ -61,7 +71,9 @@ class Spawn(GoalStep):
     __slots__ = ()
 
     def run(self, ag: Agent, intn: Intention, im: IntendedMeans, node: Node) -> None:
-        ag.add_event(Event("+", "achieve", self.ready or ag.prepare(self.term, im.unif), None))
+        build = self.build
+        lit = self.ready or (build and build(im.unif)) or ag.prepare(self.term, im.unif)
+        ag.add_event(Event("+", "achieve", lit, None))
 
 
 class Test(Step):
