@@ -51,15 +51,23 @@ _PORTABLE = {
 # variable B). A belief is updated when a copy is known and, with a lifetime T > 0, its lu stamp
 # is at most T ms old. A time-of-day stamp is the most recent past instant with that
 # time: the age is taken modulo one day, so a stamp from before midnight still works.
+# Stock Jason's .time takes three arguments (jason.stdlib.time: getMaxArgs() is 3), so the
+# milliseconds come from system.time: time zones are whole minutes, so its ms within the
+# second are local ones too, when its second is .time's (else .time, read later, is at
+# the very start of the next second: 0 ms). math.floor, not div/mod: Jason's div and mod
+# cast to a 32-bit int, which epoch milliseconds overflow.
 _PORTABLE_RULES = """
 ap_updated(B, 0) :- B.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(S)) & system.time - S <= T.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S)) & ap_age(H, M, S, 0, Age) & Age <= T.
 ap_updated(B, T) :- T > 0 & ap_copy(B, lu(H, M, S, Ms)) & ap_age(H, M, S, Ms, Age) & Age <= T.
 ap_copy(B, Stamp) :- B =.. [NS, F, Args, Annots] & C =.. [NS, F, Args, [Stamp | Annots]] & C.
-ap_age(H, M, S, Ms, Age) :- .time(H2, M2, S2, Ms2) &
+ap_age(H, M, S, Ms, Age) :- E = system.time & .time(H2, M2, S2) & ap_ms(E, S2, Ms2) &
     Age = ((H2 * 3600 + M2 * 60 + S2) * 1000 + Ms2 - (H * 3600 + M * 60 + S) * 1000 - Ms
            + 86400000) mod 86400000.
+ap_ms(E, S2, Ms2) :- math.floor(E / 1000) - math.floor(E / 60000) * 60 == S2 &
+    Ms2 = E - math.floor(E / 1000) * 1000.
+ap_ms(E, S2, 0) :- math.floor(E / 1000) - math.floor(E / 60000) * 60 \\== S2.
 """
 
 

@@ -167,3 +167,17 @@ def test_rewritten_program_behaves_like_the_direct_semantics(path: Path, options
         assert plain.stopped == direct.stopped
         expected, actual = observed(direct, "a"), _as_events(observed(plain, "a"))
         assert actual == expected, f"{runtime}: {first_difference(expected, actual)}"
+
+
+def test_portable_runtime_time_of_day_stamps_count_milliseconds() -> None:
+    # the clock starts at 12:00:00.000 UTC and the check runs at 12:00:00.250: the now's
+    # milliseconds come from system.time (stock .time has no fourth argument)
+    source = (
+        "!start.\n+!start <- .wait(250); !g.\n"
+        "+!g : v[ap(500)] <- .print(fresh).\n+!g <- .print(stale).\n+?v[ap].\n"
+    )
+    for stamp, expected in (("lu(11, 59, 59, 800)", "fresh"), ("lu(11, 59, 59, 700)", "stale")):
+        program = f"v[{stamp}].\n" + source
+        assert [t for _, t in prints(program, Options.preset(2), runtime="portable")] == [
+            expected
+        ], stamp

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from apxform.directives import BarePosts, Options, agent_bare_posts, all_valid_options, rewrite
@@ -372,7 +374,15 @@ def test_portable_runtime_uses_no_java_class() -> None:
     out = text("+!g : b[ap(100)] <- a.\n" + AP_PLANS, 2, runtime="portable")
     assert "active_perception." not in out
     assert "!update(b, 100)[ap]" in out
-    assert "system.time" in out and ".time(H2, M2, S2, Ms2)" in out
+    assert "system.time" in out
+
+
+def test_portable_runtime_calls_time_with_the_three_arguments_stock_jason_takes() -> None:
+    # jason.stdlib.time: getMinArgs() and getMaxArgs() are 3 in Jason 3.x
+    out = text("+!g : b[ap(100)] <- a.\n" + AP_PLANS, 2, runtime="portable")
+    calls = re.findall(r"\.time\(([^)]*)\)", out)
+    assert calls and all(len(args.split(",")) == 3 for args in calls)
+
 
 
 # ---------------------------------------------------------------- every combination
