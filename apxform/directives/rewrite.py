@@ -641,12 +641,8 @@ class _Rewrite:
                     key = owner[id(item)]
                     if key not in emitted:
                         emitted.add(key)
-                        for plan, origin in shapes[key].plans:
-                            if origin is not None:
-                                # a user plan's body may post any AP goal, its own too
-                                plan = rewrite_goal_posts(plan, entry)
-                            out.append(plan)
-                            provenance.append(origin)
+                        out.extend(self._group(shapes[key].plans, item, entry))
+                        provenance.extend(origin for _, origin in shapes[key].plans)
                     continue
                 if isinstance(item, Plan):
                     out.append(rewrite_goal_posts(item, entry))
@@ -684,6 +680,29 @@ class _Rewrite:
         items.extend(shared)
         provenance.extend(None for item in shared if isinstance(item, Plan))
         return items, provenance
+
+    def _group(
+        self, plans: list[tuple[Plan, int | None]], replaced: Plan, entry: EntryAnnots
+    ) -> list[Plan]:
+        """A goal's plans where ``replaced``, its first plan, was.
+
+        The group's first plan takes ``replaced``'s span, so the printer puts the
+        comments and blank lines written before ``replaced`` before the whole group
+        (and not again before the user plan's rewritten copy).
+        """
+        moved = plans[0][1] is None
+        first = self.index[id(replaced)]
+        out = []
+        for position, (plan, origin) in enumerate(plans):
+            if origin is not None:
+                # a user plan's body may post any AP goal, its own too
+                plan = rewrite_goal_posts(plan, entry)
+            if moved and position == 0:
+                plan = dataclasses.replace(plan, span=replaced.span)
+            elif moved and origin == first:
+                plan = dataclasses.replace(plan, span=None)
+            out.append(plan)
+        return out
 
     def _included(self, items: tuple[Item, ...]) -> list[int | None]:
         result: list[int | None] = []

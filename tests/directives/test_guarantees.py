@@ -243,6 +243,24 @@ def test_untouched_plans_beliefs_and_comments_come_out_as_they_went_in() -> None
     assert text(source, 3).startswith(untouched)
 
 
+def test_a_rewritten_goal_keeps_the_comments_and_blank_lines_written_before_its_plans() -> None:
+    source = (
+        "!g.\n\n// how to g\n+!g : b[ap] <- a.\n\n// or else\n+!g <- z.\n\n"
+        "// how to h\n+!h : c[ap] <- y.\n" + AP_PLANS
+    )
+    for approach in (2, 3):
+        out = text(source, approach)
+        # once each, before the group that replaces the goal's first plan
+        assert out.count("// how to g") == out.count("// how to h") == 1
+        assert out.count("// or else") == 1
+        first_g = "+!g[ap] <-" if approach == 2 else "+!g[ap, l_1] <-"
+        assert f"\n\n// how to g\n{first_g}" in out
+        assert "\n\n// or else\n+!g[rp" in out
+        first_h = "+!h[ap] <-" if approach == 2 else "+!h[ap, l_1] <-"
+        assert f"\n\n// how to h\n{first_h}" in out
+        assert text(source, approach) == out
+
+
 # ---------------------------------------------------------------- directives
 
 
