@@ -1,8 +1,8 @@
 // The Java library's directive: only what is above `{ apply_ap }` is rewritten.
 !g[ap].
 !h.
-+!g[ap] <- !reveal(b)[ap]; !g[rp].
 
++!g[ap] <- !reveal(b)[ap]; !g[rp].
 +!g[rp] : b <- .print("g with b").
 +!g[rp] <- .print("g without b").
 

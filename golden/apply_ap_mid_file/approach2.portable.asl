@@ -1,8 +1,8 @@
 // The Java library's directive: only what is above `{ apply_ap }` is rewritten.
 !g[ap].
 !h.
-+!g[ap] <- !update(b, 1000)[ap]; !g[rp].
 
++!g[ap] <- !update(b, 1000)[ap]; !g[rp].
 +!g[rp] : b <- .print("g with b").
 +!g[rp] <- .print("g without b").
 

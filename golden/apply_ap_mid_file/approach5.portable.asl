@@ -1,9 +1,9 @@
 // The Java library's directive: only what is above `{ apply_ap }` is rewritten.
 !g[ap, l_1].
 !h.
+
 +!g[ap, l_1] <- !update(b, 1000)[ap]; !g[rp, l_1].
 +!g[ap, l_2] <- !g[rp, l_2].
-
 +!g[rp, l_1] : b <- .print("g with b").
 +!g[rp, l_1] <- !g[ap, l_2].
 +!g[rp, l_2] <- .print("g without b").

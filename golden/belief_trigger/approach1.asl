@@ -1,9 +1,9 @@
+// A plan triggered by a belief addition, with an AP literal in its context.
 +alarm(V1)[source(Source)|Others]
    <- !ap_on_added_alarm(alarm(V1)[source(Source)|Others])[ap].
 +!ap_on_added_alarm(V1)[ap]
    <- for (ap_on_added_alarm(alarm(Zone)[source(percept)]) = ap_on_added_alarm(V1)) { !reveal(intruder(Zone)[ap(500)])[ap] };
       !ap_on_added_alarm(V1)[rp].
-// A plan triggered by a belief addition, with an AP literal in its context.
 +!ap_on_added_alarm(alarm(Zone)[source(percept)])[rp] : intruder(Zone)
    <- .print("intruder in ", Zone).
 +!ap_on_added_alarm(alarm(Zone))[rp] <- .print("false alarm in ", Zone).

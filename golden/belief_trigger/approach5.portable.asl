@@ -1,10 +1,10 @@
+// A plan triggered by a belief addition, with an AP literal in its context.
 +alarm(V1)[source(Source)|Others]
    <- !ap_on_added_alarm(alarm(V1)[source(Source)|Others])[ap, l_1].
 +!ap_on_added_alarm(V1)[ap, l_1]
    <- for (ap_on_added_alarm(alarm(Zone)[source(percept)]) = ap_on_added_alarm(V1)) { !update(intruder(Zone), 500)[ap] };
       !ap_on_added_alarm(V1)[rp, l_1].
 +!ap_on_added_alarm(V1)[ap, l_2] <- !ap_on_added_alarm(V1)[rp, l_2].
-// A plan triggered by a belief addition, with an AP literal in its context.
 +!ap_on_added_alarm(alarm(Zone)[source(percept)])[rp, l_1] : intruder(Zone)
    <- .print("intruder in ", Zone).
 +!ap_on_added_alarm(V1)[rp, l_1] <- !ap_on_added_alarm(V1)[ap, l_2].

@@ -1,10 +1,10 @@
 // Plans of one goal use different variable names and constant arguments.
 !rescue(v1)[ap].
+
 +!rescue(V)[ap]
    <- !reveal(victim(V, _))[ap];
       !reveal(sighting(V, _))[ap];
       !rescue(V)[rp].
-
 +!rescue(V)[rp] : victim(V, P) & battery(B) & B > 30 <- fly_to(P); drop_buoy(V).
 +!rescue(Who)[rp] : sighting(Who, Where) <- fly_to(Where); !rescue(Who)[ap].
 +!rescue(base)[rp] <- land.

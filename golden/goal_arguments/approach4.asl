@@ -1,12 +1,12 @@
 // Plans of one goal use different variable names and constant arguments.
 !rescue(v1)[ap, l_1].
+
 +!rescue(V)[ap, l_1] <- !reveal(victim(V, _)[ap(5000)])[ap]; !rescue(V)[rp, l_1].
 +!rescue(V)[ap, l_2]
    <- !reveal(sighting(V, _)[ap(1000)])[ap];
       !rescue(V)[rp, l_2].
 +!rescue(V)[ap, l_3] <- !rescue(V)[rp, l_3].
 +!rescue(V)[ap, l_4] <- !rescue(V)[rp, l_4].
-
 +!rescue(V)[rp, l_1] : victim(V, P) & battery(B) & B > 30
    <- fly_to(P);
       drop_buoy(V).

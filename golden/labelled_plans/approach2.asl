@@ -1,8 +1,8 @@
 // Labelled plans keep their labels; the ap annotation of a label is how
 // `annotation = plans` marks a whole context.
 !g[ap].
-+!g[ap] <- !update(far(_)[ap(1000)])[ap]; !g[rp].
 
++!g[ap] <- !update(far(_)[ap(1000)])[ap]; !g[rp].
 @fast +!g[rp] : near(X) & clear(X) <- go(X).
 @slow +!g[rp] : far(X) <- .print("far: ", X).
 @fallback[atomic] +!g[rp] <- .print("stay").

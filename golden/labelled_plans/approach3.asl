@@ -1,10 +1,10 @@
 // Labelled plans keep their labels; the ap annotation of a label is how
 // `annotation = plans` marks a whole context.
 !g[ap, l_1].
+
 +!g[ap, l_1] <- !g[rp, l_1].
 +!g[ap, l_2] <- !update(far(_)[ap(1000)])[ap]; !g[rp, l_2].
 +!g[ap, l_3] <- !g[rp, l_3].
-
 @fast +!g[rp, l_1] : near(X) & clear(X) <- go(X).
 +!g[rp, l_1] <- !g[ap, l_2].
 @slow +!g[rp, l_2] : far(X) <- .print("far: ", X).

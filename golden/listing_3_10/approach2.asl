@@ -1,6 +1,6 @@
 !g[ap].
-+!g[ap] <- !update(b[ap(1000)])[ap]; !update(d[ap(3000)])[ap]; !g[rp].
 
++!g[ap] <- !update(b[ap(1000)])[ap]; !update(d[ap(3000)])[ap]; !g[rp].
 +!g[rp] : b & d <- .print("GOAL G1").
 
 +!g[rp] <- .print("GOAL G2!").

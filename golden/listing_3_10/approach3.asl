@@ -1,7 +1,7 @@
 !g[ap, l_1].
+
 +!g[ap, l_1] <- !update(b[ap(1000)])[ap]; !update(d[ap(3000)])[ap]; !g[rp, l_1].
 +!g[ap, l_2] <- !g[rp, l_2].
-
 +!g[rp, l_1] : b & d <- .print("GOAL G1").
 +!g[rp, l_1] <- !g[ap, l_2].
 

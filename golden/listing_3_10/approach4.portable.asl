@@ -1,7 +1,7 @@
 !g[ap, l_1].
+
 +!g[ap, l_1] <- !reveal(d)[ap]; if (not not d) { !reveal(b)[ap] }; !g[rp, l_1].
 +!g[ap, l_2] <- !g[rp, l_2].
-
 +!g[rp, l_1] : b & d <- .print("GOAL G1").
 +!g[rp, l_1] <- !g[ap, l_2].
 

@@ -1,13 +1,13 @@
 // Several goals share plans with and without AP literals, and failure plans.
 !patrol[ap].
-+!patrol[ap] <- !reveal(obstacle(ahead))[ap]; !patrol[rp].
 
++!patrol[ap] <- !reveal(obstacle(ahead))[ap]; !patrol[rp].
 +!patrol[rp] : obstacle(ahead) <- turn; !patrol[ap].
 +!patrol[rp] : battery(B) & B < 20 <- !recharge[ap].
 +!patrol[rp] <- forward; !patrol[ap].
 -!patrol[error(E)] <- .print("patrol failed: ", E); !recharge[ap].
-+!recharge[ap] <- !reveal(station(_))[ap]; !reveal(busy(_))[ap]; !recharge[rp].
 
++!recharge[ap] <- !reveal(station(_))[ap]; !reveal(busy(_))[ap]; !recharge[rp].
 +!recharge[rp] : station(S) & not busy(S) <- go_to(S); charge.
 +!recharge[rp] <- .print("no station in sight").
 -!recharge

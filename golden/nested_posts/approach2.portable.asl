@@ -6,8 +6,8 @@
       while (not done) { !look[ap] };
       !look[ap] |&| !other;
       .add_plan({ +!later <- !look[ap] }).
-+!look[ap] <- !update(target(_), 100)[ap]; !look[rp].
 
++!look[ap] <- !update(target(_), 100)[ap]; !look[rp].
 +!look[rp] : target(T) <- point_at(T).
 +!look[rp] <- .print("nothing to look at").
 

@@ -6,9 +6,9 @@
       while (not done) { !look[ap, l_1] };
       !look[ap, l_1] |&| !other;
       .add_plan({ +!later <- !look[ap, l_1] }).
+
 +!look[ap, l_1] <- !update(target(_), 100)[ap]; !look[rp, l_1].
 +!look[ap, l_2] <- !look[rp, l_2].
-
 +!look[rp, l_1] : target(T) <- point_at(T).
 +!look[rp, l_1] <- !look[ap, l_2].
 +!look[rp, l_2] <- .print("nothing to look at").

@@ -1,8 +1,8 @@
 // Found by the equivalence property (tests/ap/test_regressions.py): the only AP
 // plan of v is for v(1); revealing v(2) is a no-op (no test goal that would fail).
 !g[ap].
-+!g[ap] <- !update(v(2)[ap(0)])[ap]; !g[rp].
 
++!g[ap] <- !update(v(2)[ap(0)])[ap]; !g[rp].
 +!g[rp] : v(2) <- .print("p1").
 +!g[rp] <- .print("p2").
 

@@ -1,9 +1,9 @@
 // Found by the equivalence property (tests/ap/test_regressions.py): the only AP
 // plan of v is for v(1); revealing v(2) is a no-op (no test goal that would fail).
 !g[ap, l_1].
+
 +!g[ap, l_1] <- !reveal(v(2)[ap(0)])[ap]; !g[rp, l_1].
 +!g[ap, l_2] <- !g[rp, l_2].
-
 +!g[rp, l_1] : v(2) <- .print("p1").
 +!g[rp, l_1] <- !g[ap, l_2].
 +!g[rp, l_2] <- .print("p2").

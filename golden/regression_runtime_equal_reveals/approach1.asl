@@ -3,11 +3,11 @@
 // only once relevance binds X. Under relevant-plans (approach 1) and
 // end-of-context (approach 4) it is revealed once, decided at run time.
 !g(1)[ap].
+
 +!g(X)[ap]
    <- !reveal(v(X)[ap(0)])[ap];
       if (not v(1) == v(X)) { !reveal(v(1)[ap(0)])[ap] };
       !g(X)[rp].
-
 +!g(X)[rp] : v(X) & (v(1) | alarm) & r(5) <- .print("first").
 +!g(Y)[rp] : v(1) <- .print("second").
 

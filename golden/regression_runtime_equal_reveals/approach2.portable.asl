@@ -3,12 +3,12 @@
 // only once relevance binds X. Under relevant-plans (approach 1) and
 // end-of-context (approach 4) it is revealed once, decided at run time.
 !g(1)[ap].
+
 +!g(X)[ap]
    <- !update(v(X), 0)[ap];
       !update(v(1), 0)[ap];
       !update(v(1), 0)[ap];
       !g(X)[rp].
-
 +!g(X)[rp] : v(X) & (v(1) | alarm) & r(5) <- .print("first").
 +!g(Y)[rp] : v(1) <- .print("second").
 

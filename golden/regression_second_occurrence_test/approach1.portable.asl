@@ -2,8 +2,8 @@
 // revealed once, but under one-by-one (approach 4) its second conjunct is still
 // tested before z is revealed.
 !g[ap].
-+!g[ap] <- !reveal(v(2))[ap]; !reveal(z)[ap]; !g[rp].
 
++!g[ap] <- !reveal(v(2))[ap]; !reveal(z)[ap]; !g[rp].
 +!g[rp] : not v(2) & v(2) & z <- .print("p1").
 -!g <- .print("g failed").
 

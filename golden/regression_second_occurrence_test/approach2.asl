@@ -2,12 +2,12 @@
 // revealed once, but under one-by-one (approach 4) its second conjunct is still
 // tested before z is revealed.
 !g[ap].
+
 +!g[ap]
    <- !update(v(2)[ap(500)])[ap];
       !update(v(2)[ap(500)])[ap];
       !update(z[ap(100)])[ap];
       !g[rp].
-
 +!g[rp] : not v(2) & v(2) & z <- .print("p1").
 -!g <- .print("g failed").
 

@@ -2,12 +2,12 @@
 // revealed once, but under one-by-one (approach 4) its second conjunct is still
 // tested before z is revealed.
 !g[ap, l_1].
+
 +!g[ap, l_1]
    <- !update(v(2), 500)[ap];
       !update(v(2), 500)[ap];
       !update(z, 100)[ap];
       !g[rp, l_1].
-
 +!g[rp, l_1] : not v(2) & v(2) & z <- .print("p1").
 -!g <- .print("g failed").
 

@@ -65,10 +65,10 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
    <- !take_off(Z);
       !go(X, Y, Z);
       !drop_buoy(N)[ap].
+
 +!drop_buoy(N)[ap]
    <- !reveal(victim_position(N, _, _)[ap(5000)])[ap];
       !drop_buoy(N)[rp].
-
 +!drop_buoy(N)[rp] : victim_position(N, _, _)
    <- drop_buoy;
       .print("dropped a buoy for ", N);
@@ -84,10 +84,10 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
     !land_here;
     .print("landed, reloading");
     .wait(1000).
+
 +!broadcast(Force, Message)[ap]
    <- !reveal(range[ap(5000)])[ap];
       !broadcast(Force, Message)[rp].
-
 +!broadcast(Force, Message)[rp] : range <- .broadcast(Force, Message).
 +!broadcast(_, Message)[rp] <- .print("not in range, not sent: ", Message).
 

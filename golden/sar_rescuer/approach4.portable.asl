@@ -65,11 +65,11 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
    <- !take_off(Z);
       !go(X, Y, Z);
       !drop_buoy(N)[ap, l_1].
+
 +!drop_buoy(N)[ap, l_1]
    <- !reveal(victim_position(N, _, _))[ap];
       !drop_buoy(N)[rp, l_1].
 +!drop_buoy(N)[ap, l_2] <- !drop_buoy(N)[rp, l_2].
-
 +!drop_buoy(N)[rp, l_1] : victim_position(N, _, _)
    <- drop_buoy;
       .print("dropped a buoy for ", N);
@@ -86,11 +86,11 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
     !land_here;
     .print("landed, reloading");
     .wait(1000).
+
 +!broadcast(Force, Message)[ap, l_1]
    <- !reveal(range)[ap];
       !broadcast(Force, Message)[rp, l_1].
 +!broadcast(Force, Message)[ap, l_2] <- !broadcast(Force, Message)[rp, l_2].
-
 +!broadcast(Force, Message)[rp, l_1] : range <- .broadcast(Force, Message).
 +!broadcast(Force, Message)[rp, l_1] <- !broadcast(Force, Message)[ap, l_2].
 +!broadcast(_, Message)[rp, l_2] <- .print("not in range, not sent: ", Message).

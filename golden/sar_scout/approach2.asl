@@ -47,10 +47,10 @@ comm_spot(0, 4).                   // from here the radio reaches the rescuers' 
       .print("victim ", N, " at ", X, ", ", Y);
       .time(H, M, S, MS);
       !broadcast(tell, victim_in_need(N, X, Y)[lu(H, M, S, MS)])[ap].
+
 +!broadcast(Force, Message)[ap]
    <- !update(range[ap(1000)])[ap];
       !broadcast(Force, Message)[rp].
-
 +!broadcast(Force, Message)[rp] : range <- .broadcast(Force, Message).
 +!broadcast(_, Message)[rp] <- .print("not in range, not sent: ", Message).
 

@@ -47,11 +47,11 @@ comm_spot(0, 4).                   // from here the radio reaches the rescuers' 
       .print("victim ", N, " at ", X, ", ", Y);
       .time(H, M, S, MS);
       !broadcast(tell, victim_in_need(N, X, Y)[lu(H, M, S, MS)])[ap, l_1].
+
 +!broadcast(Force, Message)[ap, l_1]
    <- !update(range[ap(1000)])[ap];
       !broadcast(Force, Message)[rp, l_1].
 +!broadcast(Force, Message)[ap, l_2] <- !broadcast(Force, Message)[rp, l_2].
-
 +!broadcast(Force, Message)[rp, l_1] : range <- .broadcast(Force, Message).
 +!broadcast(Force, Message)[rp, l_1] <- !broadcast(Force, Message)[ap, l_2].
 +!broadcast(_, Message)[rp, l_2] <- .print("not in range, not sent: ", Message).

@@ -1,11 +1,11 @@
-+!inspect(Area)[ap, l_1|Annots]
-   <- for (.member(source(Who), Annots)) { !reveal(damage(Area, _)[ap(3000)])[ap] };
-      !inspect(Area)[rp, l_1|Annots].
-+!inspect(Area)[ap, l_2|Annots] <- !inspect(Area)[rp, l_2|Annots].
 // The worker receives `.send(worker, achieve, inspect(Area))` from a boss agent:
 // the goal arrives as !inspect(Area)[source(boss)], without the ap annotation,
 // and enters the rewritten plans through the bare entry plan. The user plan
 // reads the sender from source(Who), which is forwarded through the chain.
++!inspect(Area)[ap, l_1|Annots]
+   <- for (.member(source(Who), Annots)) { !reveal(damage(Area, _)[ap(3000)])[ap] };
+      !inspect(Area)[rp, l_1|Annots].
++!inspect(Area)[ap, l_2|Annots] <- !inspect(Area)[rp, l_2|Annots].
 +!inspect(Area)[rp, l_1, source(Who)] : damage(Area, Level)
    <- .send(Who, tell, damage(Area, Level)).
 +!inspect(Area)[rp, l_1|Annots] <- !inspect(Area)[ap, l_2|Annots].
