@@ -79,13 +79,22 @@ class _Tag(tuple):
 
 
 class _Args:
-    """The argument list of a literal, as returned by the ``args`` rule."""
+    """The argument list of a literal, as returned by the ``args`` rule.
 
-    __slots__ = ("items", "span")
+    Only its end offset is ever needed (a literal's span ends there), so it keeps that
+    instead of a span of its own; ``span`` is itself, for :meth:`Builder.span`'s
+    ``last.span.end``.
+    """
 
-    def __init__(self, items: tuple, span: Span) -> None:
+    __slots__ = ("end", "items")
+
+    def __init__(self, items: tuple, end: int) -> None:
         self.items = items
-        self.span = span
+        self.end = end
+
+    @property
+    def span(self) -> _Args:
+        return self
 
 
 class _Seq(list):
@@ -474,7 +483,7 @@ class Builder:
         return Var(intern(tok[1]), span=make_span(self.lines, tok[2], tok[2] + len(tok[1])))
 
     def args(self, c: list) -> _Args:
-        return _Args(tuple(c[1]), self.span(c[0], c[2]))
+        return _Args(tuple(c[1]), c[2][2] + 1)  # c[2] is the ")" token
 
     def exprs(self, c: list) -> list:
         if len(c) == 1:
