@@ -36,6 +36,11 @@ class DiagnosticError(Exception):
         text = "no diagnostics" if first is None else _headline(first)
         super().__init__(text)
 
+    def __reduce__(self) -> tuple[type[DiagnosticError], tuple[list[Diagnostic]]]:
+        # Exceptions pickle their str() args by default; worker processes
+        # (`apxform experiment --jobs N`) must send the diagnostics themselves.
+        return (type(self), (self.diagnostics,))
+
 
 def error(message: str, span: Span | None, expected: tuple[str, ...] = (),
           notes: tuple[str, ...] = ()) -> Diagnostic:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pickle
+
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -174,3 +176,11 @@ def test_deep_nesting_is_a_diagnostic_not_a_crash() -> None:
         parse_program(text)
     except DiagnosticError as exc:
         assert exc.diagnostics
+
+
+def test_diagnostic_error_survives_pickling_between_processes() -> None:
+    with pytest.raises(DiagnosticError) as caught:
+        parse_program("+!g <- a b.", "x.asl")
+    copy = pickle.loads(pickle.dumps(caught.value))
+    assert copy.diagnostics == caught.value.diagnostics
+    assert render(copy.diagnostics[0], "+!g <- a b.").startswith("x.asl:1:10: error:")
