@@ -1,6 +1,6 @@
 """Reasoning-cycle throughput of the apxform interpreter, side by side with python-agentspeak.
 
-    python benchmarks/cycle.py [--n 100000] [--repeat 3] [--memory]
+    python benchmarks/cycle.py [--n 100000] [--repeat 5] [--memory]
 
 Three programs (plan executions per second, higher is better):
 
@@ -75,12 +75,14 @@ def run_agentspeak(src: str) -> float | None:
 def peak_rss_kb(n: int) -> int:
     """Peak resident memory (KiB) of a subprocess running program (a) with ``n`` iterations."""
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    # VmHWM, not ru_maxrss: a forked child's ru_maxrss starts at the parent's high-water
+    # mark (python-agentspeak's deep recursion), VmHWM belongs to the exec'd process alone
     code = (
-        "import resource, sys\n"
+        "import sys\n"
         f"sys.path.insert(0, {root!r})\n"
         "from benchmarks.cycle import PROGRAMS, run_apxform\n"
         f"run_apxform(PROGRAMS['a'].replace('{{L}}', str({n})))\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+        "print(next(line.split()[1] for line in open('/proc/self/status') if line.startswith('VmHWM')))\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return int(out.stdout.strip().splitlines()[-1])

@@ -259,30 +259,29 @@ class OptionSelection:
         """The first relevant plan whose context holds."""
         relevant = False
         lit = event.literal
+        args = lit.args if type(lit) is Struct else None
         for plan in plans:
             arg_vars = plan.arg_vars
-            if arg_vars is not None and type(lit) is Struct:
+            if arg_vars is not None and args is not None:
                 # trigger of distinct plain variables, no annotations: relevant by construction
                 n = len(arg_vars)
-                if n == 0:
+                if n == 1:
+                    b = {arg_vars[0]: args[0]}
+                elif n == 0:
                     b = {}
-                elif n == 1:
-                    b = {arg_vars[0]: lit.args[0]}
                 else:
-                    b = dict(zip(arg_vars, lit.args))
+                    b = dict(zip(arg_vars, args))
             else:
                 b = {}
                 if not unify(plan.pattern, lit, b, []):
                     continue
             relevant = True
-            if plan.context is None:
-                return Option(plan, b)
             try:
                 fn = plan.context_fn
                 if fn is not None:
                     if fn(b):
                         return Option(plan, b)
-                elif first_solution(agent, plan.context, b, [], event.intention):
+                elif plan.context is None or first_solution(agent, plan.context, b, [], event.intention):
                     return Option(plan, b)
             except (IAError, EvalError):
                 # Jason: an error while evaluating a context makes the plan not applicable
