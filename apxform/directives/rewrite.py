@@ -194,6 +194,8 @@ class _Rewrite:
             for p in self.all_plans
             if isinstance(p.trigger.literal, Literal)
         }
+        #: id(plan) -> keys of the goals its body (and sub-plans) post
+        self.posted: dict[int, set[tuple]] = {}
         self.annotated = self._annotated_goals()
         #: predicate indicator -> a literal of it that some reveal needs
         self.revealed: dict[tuple, Literal] = {}
@@ -275,11 +277,13 @@ class _Rewrite:
         """Drop the bare entry plans ``entry_plans`` does not keep (docs/approaches.md)."""
         if self.entry_plans == "always":
             return
+        if self.entry_plans == "auto" and self.project is None:
+            return  # the other agents are unknown: every goal keeps its entry
         posts = program_bare_posts(self.program)
         if self.entry_plans == "auto":
             local = collect_bare_posts(posts)
             for key, shape in shapes.items():
-                if not (self.project is None or local.reach(key) or self.project.reach(key)):
+                if not (local.reach(key) or self.project.reach(key)):
                     shape.tail = []
             return
         goals = [key for key, shape in shapes.items() if shape.tail]
@@ -552,9 +556,14 @@ class _Rewrite:
                 names = {_annotation_name(a) for a in literal.annots}
                 if literal.annots_tail is not None or "source" in names or names - _FAILURE_ANNOTS:
                     found.add(goal_key(literal))
+            keys = set()
             for post in goal_posts(plan.body):
+                keys.add(goal_key(post))
                 if post.annots or post.annots_tail is not None:
                     found.add(goal_key(post))
+            for sub in plan.subplans or ():
+                keys.update(goal_key(post) for post in goal_posts(sub))
+            self.posted[id(plan)] = keys
         for item in _all_items(self.program.items):
             if isinstance(item, InitialGoal) and item.literal.annots:
                 found.add(goal_key(item.literal))
@@ -645,7 +654,7 @@ class _Rewrite:
                         provenance.extend(origin for _, origin in shapes[key].plans)
                     continue
                 if isinstance(item, Plan):
-                    out.append(rewrite_goal_posts(item, entry))
+                    out.append(self._posts_annotated(item, item, entry))
                     provenance.append(self.index[id(item)])
                 elif isinstance(item, InitialGoal):
                     out.append(rewrite_initial_goal(item, entry))
@@ -696,13 +705,20 @@ class _Rewrite:
         for position, (plan, origin) in enumerate(plans):
             if origin is not None:
                 # a user plan's body may post any AP goal, its own too
-                plan = rewrite_goal_posts(plan, entry)
+                plan = self._posts_annotated(plan, self.all_plans[origin], entry)
             if moved and position == 0:
                 plan = dataclasses.replace(plan, span=replaced.span)
             elif moved and origin == first:
                 plan = dataclasses.replace(plan, span=None)
             out.append(plan)
         return out
+
+    def _posts_annotated(self, plan: Plan, original: Plan, entry: EntryAnnots) -> Plan:
+        """``plan`` (with ``original``'s body) with its AP goal posts annotated."""
+        posted = self.posted.get(id(original))
+        if posted is not None and not any(key in entry for key in posted):
+            return plan  # most plans post no AP goal: known without walking them again
+        return rewrite_goal_posts(plan, entry)
 
     def _included(self, items: tuple[Item, ...]) -> list[int | None]:
         result: list[int | None] = []

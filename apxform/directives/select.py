@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from apxform.directives.terms import conjuncts, is_ap_annotation, strip_ap, walk_term
-from apxform.syntax.ast import BinOp, Literal, Number, Plan, Span, Term, UnOp
+from apxform.syntax.ast import BinOp, ListTerm, Literal, Number, Plan, Span, String, Term, UnOp, Var
 
 #: atoms that are never beliefs in a context
 _NOT_BELIEFS = frozenset({"true", "false"})
@@ -83,11 +83,7 @@ def find_ap_literals(
         marked = [(literal, lifetime) for literal in found]
     else:
         marked = []
-        for sub in walk_term(plan.context):
-            if type(sub) is Literal and sub.annots:
-                marks = [a for a in sub.annots if is_ap_annotation(a)]
-                if marks:
-                    marked.append((sub, lifetime_of(marks[0])))  # type: ignore[arg-type]
+        _marked(plan.context, marked)
     if not marked:
         return []
     testable = _testable_conjuncts(plan.context)
@@ -95,6 +91,47 @@ def find_ap_literals(
         APLiteral(strip_ap(literal), lifetime, testable.get(id(literal)), literal.span)
         for literal, lifetime in marked
     ]
+
+
+def _marked(term: Term, out: list[tuple[Literal, int | float]]) -> None:
+    """Literals annotated ``ap``/``ap(T)`` in ``term``, in walk_term's order (depth first,
+    arguments before annotations): the data terms of a context directly, as every plan's
+    context is searched."""
+    kind = type(term)
+    if kind is Literal:
+        for annotation in term.annots:
+            if is_ap_annotation(annotation):
+                out.append((term, lifetime_of(annotation)))  # type: ignore[arg-type]
+                break
+        for arg in term.args:
+            _marked(arg, out)
+        for annotation in term.annots:
+            _marked(annotation, out)
+        if term.annots_tail is not None:
+            _marked(term.annots_tail, out)
+    elif kind is BinOp:
+        _marked(term.left, out)
+        _marked(term.right, out)
+    elif kind is UnOp:
+        _marked(term.operand, out)
+    elif kind is ListTerm:
+        for item in term.items:
+            _marked(item, out)
+        if term.tail is not None:
+            _marked(term.tail, out)
+    elif kind is Var:
+        for annotation in term.annots:
+            _marked(annotation, out)
+        if term.annots_tail is not None:
+            _marked(term.annots_tail, out)
+    elif kind is not Number and kind is not String:
+        # anything else (a plan term in an argument): the generic walk, same order
+        for sub in walk_term(term):
+            if type(sub) is Literal:
+                for annotation in sub.annots:
+                    if is_ap_annotation(annotation):
+                        out.append((sub, lifetime_of(annotation)))  # type: ignore[arg-type]
+                        break
 
 
 def _testable_conjuncts(context: Term) -> dict[int, Term]:

@@ -105,10 +105,44 @@ def relit(
 def var_names(term: Node) -> list[str]:
     """Named (non-anonymous) variables of ``term`` in order of first appearance."""
     seen: dict[str, None] = {}
-    for sub in walk_term(term):
-        if isinstance(sub, Var) and not sub.is_anonymous:
-            seen.setdefault(sub.name, None)
+    _collect_vars(term, seen)
     return list(seen)
+
+
+def _collect_vars(term: Node, seen: dict[str, None]) -> None:
+    # the data terms of triggers and contexts directly (the rewrite's hot path, ~3x
+    # faster than walk_term); anything else through walk_term, same order
+    kind = type(term)
+    if kind is Var:
+        if not term.is_anonymous:
+            seen[term.name] = None
+        for annot in term.annots:
+            _collect_vars(annot, seen)
+        if term.annots_tail is not None:
+            _collect_vars(term.annots_tail, seen)
+    elif kind is Literal:
+        for arg in term.args:
+            _collect_vars(arg, seen)
+        for annot in term.annots:
+            _collect_vars(annot, seen)
+        if term.annots_tail is not None:
+            _collect_vars(term.annots_tail, seen)
+    elif kind is BinOp:
+        _collect_vars(term.left, seen)
+        _collect_vars(term.right, seen)
+    elif kind is UnOp:
+        _collect_vars(term.operand, seen)
+    elif kind is Trigger:
+        _collect_vars(term.literal, seen)
+    elif kind is ListTerm:
+        for item in term.items:
+            _collect_vars(item, seen)
+        if term.tail is not None:
+            _collect_vars(term.tail, seen)
+    elif kind is not Number and kind is not String:
+        for sub in walk_term(term):
+            if type(sub) is Var and not sub.is_anonymous:
+                seen.setdefault(sub.name, None)
 
 
 def map_vars(term: Term, function: Callable[[Var], Term]) -> Term:
