@@ -20,6 +20,7 @@ from typing import Any
 import click
 
 from apxform.directives.options import CHOICES
+from apxform.syntax import ast
 from apxform.syntax.errors import DiagnosticError, render
 
 
@@ -124,7 +125,9 @@ def run(source: str, approach: int | None, direct: int | None, annotation: str |
         def selection_factory() -> Any:
             return direct_selection(options)
     else:
-        # Option flags alone rewrite, as in ``apxform transform``.
+        # Option flags alone rewrite, as in ``apxform transform``; without any,
+        # programs that ask for AP themselves ({ apply_ap }, { begin ap(N) })
+        # are still rewritten, with the approach of a .mas2j directive if any.
         transform = _transformer(options)
 
     sys.setrecursionlimit(max(sys.getrecursionlimit(), 20_000))
@@ -133,17 +136,23 @@ def run(source: str, approach: int | None, direct: int | None, annotation: str |
     try:
         project = None
         if source.endswith(".mas2j"):
+            if transform is None:
+                transform = _directive_transformer(_mas2j_options(source))
             project, specs = specs_from_mas2j(source, include_paths, transform)
         else:
             specs = specs_from_asl(source, include_paths)
+            transform = transform or _directive_transformer(None)
             if transform is not None:
                 specs = [type(s)(s.name, transform(s.program), s.beliefs, s.goals) for s in specs]
         clock: Any = WallClock() if wall_clock else VirtualClock()
         env = _environment(project, [s.name for s in specs], vehicles, manifest, speedup, clock)
         if env is not None and getattr(env, "requires_wall_clock", False) and not wall_clock:
             clock = WallClock()
+        # An environment that limits who hears whom (the SAR radio range) is the transport.
+        transport = getattr(env, "transport", None)
+        extra = {"transport": transport} if callable(transport) else {}
         mas = build_mas(specs, clock=clock, env=env, output=output, trace=trace,
-                        selection_factory=selection_factory)
+                        selection_factory=selection_factory, **extra)
         mas.run(max_cycles=max_cycles)
     except DiagnosticError as e:
         _fail(e.diagnostics)
@@ -154,6 +163,52 @@ def run(source: str, approach: int | None, direct: int | None, annotation: str |
         if trace is not None:
             for line in trace.lines():
                 click.echo(line)
+
+
+def _mas2j_options(path: str) -> Any:
+    """The approach a project selects with ``directives: apply_ap = active_perception.DirectiveN;``."""
+    from apxform.commands.transform import _MAS2J_DIRECTIVE
+    from apxform.directives.options import Options
+    from apxform.syntax.mas2j import parse_mas2j
+
+    with open(path, encoding="utf-8") as f:
+        project = parse_mas2j(f.read(), path)
+    match = _MAS2J_DIRECTIVE.match(project.directives.get("apply_ap", "").strip())
+    return Options.preset(int(match.group(1))) if match else None
+
+
+def _asks_for_ap(items: Any) -> bool:
+    """Does a program (or an included file) hold ``{ apply_ap }`` or an ``ap`` block?"""
+    for item in items:
+        if isinstance(item, ast.Directive):
+            if item.name == "apply_ap":
+                return True
+            if item.included is not None and _asks_for_ap(item.included.items):
+                return True
+        elif isinstance(item, ast.DirectiveBlock) and (
+            item.name in ("ap", "apply_ap") or _asks_for_ap(item.items)
+        ):
+            return True
+    return False
+
+
+def _directive_transformer(options: Any) -> Any:
+    """Rewrite only the programs that ask for AP themselves, with ``options`` if given."""
+    rewrite_with = _transformer(options) if options is not None else None
+
+    def transform(program: Any) -> Any:
+        if not _asks_for_ap(program.items):
+            return program
+        if rewrite_with is not None:
+            return rewrite_with(program)
+        from apxform.directives import rewrite
+
+        result = rewrite(program, None)
+        for d in result.diagnostics:
+            click.echo(render(d, program.source), err=True)
+        return result.program
+
+    return transform
 
 
 def _environment(project: Any, names: list[str], vehicles: tuple[str, ...],
