@@ -12,6 +12,7 @@ a bare `python -c pass` start.
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -55,18 +56,20 @@ def program(size: int) -> str:
     return "".join(parts)
 
 
-def best(function: Callable[[], object], repeat: int) -> float:
-    """The fastest of ``repeat`` runs, in CPU seconds of this process.
+def best(stages: dict[str, Callable[[], object]], repeat: int) -> dict[str, float]:
+    """The fastest of ``repeat`` runs of each stage, in CPU seconds of this process.
 
     CPU time, not wall time: on a shared machine the wall time of a stage swings
-    with the load, the CPU it needs much less.
+    with the load, the CPU it needs much less. The stages run in turn, round after
+    round, so a change of load touches all of them alike.
     """
-    times = []
+    times: dict[str, list[float]] = {name: [] for name in stages}
     for _ in range(repeat):
-        start = time.process_time()
-        function()
-        times.append(time.process_time() - start)
-    return min(times)
+        for name, function in stages.items():
+            start = time.process_time()
+            function()
+            times[name].append(time.process_time() - start)
+    return {name: min(values) for name, values in times.items()}
 
 
 def pipeline(path: Path, repeat: int) -> dict[str, float]:
@@ -78,17 +81,17 @@ def pipeline(path: Path, repeat: int) -> dict[str, float]:
     options = Options.preset(3)
     parsed = parse_program(path.read_text(), str(path))
     rewritten = rewrite(parsed, options).program
-    return {
-        "read+parse": best(lambda: parse_program(path.read_text(), str(path)), repeat),
-        "rewrite": best(lambda: rewrite(parsed, options), repeat),
-        "print": best(lambda: print_program(rewritten), repeat),
-        "end to end": best(
-            lambda: print_program(
+    return best(
+        {
+            "read+parse": lambda: parse_program(path.read_text(), str(path)),
+            "rewrite": lambda: rewrite(parsed, options),
+            "print": lambda: print_program(rewritten),
+            "end to end": lambda: print_program(
                 rewrite(parse_program(path.read_text(), str(path)), options).program
             ),
-            repeat,
-        ),
-    }
+        },
+        repeat,
+    )
 
 
 def command_wall(path: Path, repeat: int) -> tuple[float, float]:
@@ -96,15 +99,19 @@ def command_wall(path: Path, repeat: int) -> tuple[float, float]:
     apxform = [sys.executable, "-m", "apxform.cli", "--approach", "3", str(path)]
     bare = [sys.executable, "-c", "pass"]
 
+    # as an installed command runs: with bytecode caches (a shell that sets
+    # PYTHONDONTWRITEBYTECODE would otherwise recompile every module on every run)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
     def wall(command: list[str]) -> float:
         times = []
         for _ in range(repeat):
             start = time.perf_counter()
-            subprocess.run(command, check=True, capture_output=True, cwd=ROOT)
+            subprocess.run(command, check=True, capture_output=True, cwd=ROOT, env=env)
             times.append(time.perf_counter() - start)
         return statistics.median(times)
 
-    wall(apxform)  # warm the parse-table cache and the OS file cache
+    wall(apxform)  # warm the parse-table and bytecode caches and the OS file cache
     return wall(apxform), wall(bare)
 
 
@@ -122,7 +129,9 @@ def main() -> int:
         stages = pipeline(big, args.repeat)
         parse = stages["read+parse"]
         size = big.stat().st_size / 1e6
+        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
         print(f"program: {size:.2f} MB, approach 3, CPU seconds, best of {args.repeat}")
+        print(f"load average: {load}")
         print(f"{'stage':<12} {'seconds':>9} {'x parse':>8}")
         for name, seconds in stages.items():
             print(f"{name:<12} {seconds:9.3f} {seconds / parse:8.2f}")
