@@ -186,9 +186,9 @@ class _Rewrite:
         self.index: dict[int, int] = {}
         self.all_plans: list[Plan] = []
         self._number(program.items)
-        self.rule_heads = frozenset(
-            r.head.indicator for r in _all_items(program.items) if isinstance(r, Rule)
-        )
+        #: every item, directive blocks and included files flattened
+        self.items = _all_items(program.items)
+        self.rule_heads = frozenset(r.head.indicator for r in self.items if isinstance(r, Rule))
         self.goal_names = {
             goal_key(p.trigger.literal)
             for p in self.all_plans
@@ -564,7 +564,7 @@ class _Rewrite:
             for sub in plan.subplans or ():
                 keys.update(goal_key(post) for post in goal_posts(sub))
             self.posted[id(plan)] = keys
-        for item in _all_items(self.program.items):
+        for item in self.items:
             if isinstance(item, InitialGoal) and item.literal.annots:
                 found.add(goal_key(item.literal))
         return found

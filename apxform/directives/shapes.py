@@ -33,6 +33,7 @@ from apxform.directives.options import Options
 from apxform.directives.select import APLiteral
 from apxform.directives.terms import (
     FreshNames,
+    count_vars,
     map_vars,
     strip_ap,
     var_names,
@@ -262,13 +263,14 @@ class GoalBuilder:
     def _free_vars_apart(self, term: Term, bound: set[str]) -> Term:
         """Free variables (not bound by the trigger): ``_`` if single, fresh names if repeated."""
         counts: dict[str, int] = {}
-        for name in _var_occurrences(term):
-            counts[name] = counts.get(name, 0) + 1
+        count_vars(term, counts)
         renames: dict[str, Var] = {}
         for name, count in counts.items():
             if name in bound:
                 continue
             renames[name] = Var("_") if count == 1 else Var(self.fresh.new(name))
+        if not renames:
+            return term
         return map_vars(term, lambda v: renames.get(v.name, v))
 
     # ---------------------------------------------------------------- reveal calls
@@ -546,10 +548,6 @@ def _number(value: float) -> Number:
     if isinstance(value, float) and value.is_integer():
         value = int(value)
     return Number(value)
-
-
-def _var_occurrences(term: Term) -> list[str]:
-    return [s.name for s in walk_term(term) if isinstance(s, Var) and not s.is_anonymous]
 
 
 def _key(literal: Literal, bound: set[str]) -> Term:

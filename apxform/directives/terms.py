@@ -109,40 +109,53 @@ def var_names(term: Node) -> list[str]:
     return list(seen)
 
 
-def _collect_vars(term: Node, seen: dict[str, None]) -> None:
+def count_vars(term: Node, counts: dict[str, int]) -> None:
+    """Add to ``counts`` how often each named variable occurs in ``term``."""
+    seen: dict[str, None] = {}
+    occurrences: list[str] = []
+    _collect_vars(term, seen, occurrences)
+    for name in occurrences:
+        counts[name] = counts.get(name, 0) + 1
+
+
+def _collect_vars(term: Node, seen: dict[str, None], every: list[str] | None = None) -> None:
     # the data terms of triggers and contexts directly (the rewrite's hot path, ~3x
     # faster than walk_term); anything else through walk_term, same order
     kind = type(term)
     if kind is Var:
         if not term.is_anonymous:
             seen[term.name] = None
+            if every is not None:
+                every.append(term.name)
         for annot in term.annots:
-            _collect_vars(annot, seen)
+            _collect_vars(annot, seen, every)
         if term.annots_tail is not None:
-            _collect_vars(term.annots_tail, seen)
+            _collect_vars(term.annots_tail, seen, every)
     elif kind is Literal:
         for arg in term.args:
-            _collect_vars(arg, seen)
+            _collect_vars(arg, seen, every)
         for annot in term.annots:
-            _collect_vars(annot, seen)
+            _collect_vars(annot, seen, every)
         if term.annots_tail is not None:
-            _collect_vars(term.annots_tail, seen)
+            _collect_vars(term.annots_tail, seen, every)
     elif kind is BinOp:
-        _collect_vars(term.left, seen)
-        _collect_vars(term.right, seen)
+        _collect_vars(term.left, seen, every)
+        _collect_vars(term.right, seen, every)
     elif kind is UnOp:
-        _collect_vars(term.operand, seen)
+        _collect_vars(term.operand, seen, every)
     elif kind is Trigger:
-        _collect_vars(term.literal, seen)
+        _collect_vars(term.literal, seen, every)
     elif kind is ListTerm:
         for item in term.items:
-            _collect_vars(item, seen)
+            _collect_vars(item, seen, every)
         if term.tail is not None:
-            _collect_vars(term.tail, seen)
+            _collect_vars(term.tail, seen, every)
     elif kind is not Number and kind is not String:
         for sub in walk_term(term):
             if type(sub) is Var and not sub.is_anonymous:
                 seen.setdefault(sub.name, None)
+                if every is not None:
+                    every.append(sub.name)
 
 
 def map_vars(term: Term, function: Callable[[Var], Term]) -> Term:
@@ -196,8 +209,10 @@ def is_ap_annotation(term: Term) -> bool:
 def strip_ap(term: Term) -> Term:
     """``term`` with every ``ap``/``ap(T)`` annotation removed, at any depth."""
     if isinstance(term, Literal):
-        annots = tuple(strip_ap(a) for a in term.annots if not is_ap_annotation(a))
-        args = tuple(strip_ap(a) for a in term.args)
+        if not term.args and not term.annots:
+            return term  # an atom: nothing to strip, the common leaf
+        annots = tuple([strip_ap(a) for a in term.annots if not is_ap_annotation(a)])
+        args = tuple([strip_ap(a) for a in term.args])
         if annots == term.annots and args == term.args:
             return term
         return relit(term, args, annots, term.annots_tail)
