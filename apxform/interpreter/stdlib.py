@@ -248,7 +248,10 @@ def is_updated(ctx: IAContext, lit: Term) -> bool:
 
     AP-SEMANTICS.md section 1: ``ap`` and ``ap(0)`` mean no lifetime; with
     ``T > 0`` the belief needs a stamp ``lu(..)`` with ``now - stamp <= T``.
-    Outdated copies (also those without a stamp) are removed silently.
+    When no copy is fresh, the outdated ones (also those without a stamp) are
+    removed silently, so the reveal that follows starts from a missing belief;
+    a fresh copy leaves the others alone (the direct semantics and the portable
+    runtime's ``.abolish`` agree).
     """
     if type(lit) is AnnotVar:
         lit = lit.var
@@ -267,6 +270,7 @@ def is_updated(ctx: IAContext, lit: Term) -> bool:
     now = ag.now()
     from apxform.interpreter.solve import rename
 
+    outdated = []
     for entry in list(ag.bb.candidates(query.key)):
         if type(entry) is not Struct:
             continue
@@ -288,6 +292,8 @@ def is_updated(ctx: IAContext, lit: Term) -> bool:
         if fresh:
             ctx.b.update(b)
             return True
+        outdated.append(entry)
+    for entry in outdated:
         ag.bb.remove_fact(entry)
     return False
 

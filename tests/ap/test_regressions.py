@@ -11,7 +11,7 @@ import pytest
 
 from apxform.directives import Options
 
-from .harness import observed, run_direct, run_plain
+from .harness import observed, run_direct
 from .strategies import Case, Change
 from .test_equivalence import RUNTIMES, assert_same_behaviour
 
@@ -151,16 +151,14 @@ def test_one_by_one_tests_every_occurrence_of_a_literal_revealed_once(runtime: s
         assert_same_behaviour(case, options, runtime)
 
 
-def test_known_difference_an_outdated_copy_before_a_fresh_one() -> None:
-    """KNOWN DIFFERENCE (docs/equivalence.md): ``u(1)`` is outdated and first, ``u(2)`` fresh.
+def test_an_outdated_copy_before_a_fresh_one_is_kept() -> None:
+    """``u(1)`` is outdated and first, ``u(2)`` fresh: ``u`` is updated.
 
-    ``u`` is updated (a fresh copy exists), so the direct semantics removes nothing
-    and reveals nothing (§1: outdated copies go before a *reveal*); the context's
-    first solution is the stale ``u(1)``. The portable runtime agrees.
-    ``active_perception.isUpdated`` removes the outdated copies it scans before the
-    first fresh one, so there the context finds only ``u(2)``. When it is fixed,
-    the internal-action assertion below flips to the direct outcome.
-    (Found by the long run on combination 17.)
+    A fresh copy exists, so nothing is removed and nothing revealed (§1: outdated
+    copies go before a *reveal*); the context's first solution is the stale
+    ``u(1)``, in the direct semantics and under both runtimes. (Found by the long
+    run on combination 17: ``isUpdated`` used to remove the outdated copies it
+    scanned before the first fresh one.)
     """
     case = Case(
         "!s.\nr(1).\n"
@@ -177,5 +175,4 @@ def test_known_difference_an_outdated_copy_before_a_fresh_one() -> None:
         direct = [e for e in observed(run_direct(case, options), "a") if e[1] == "print"]
         assert direct == [(0, "print", "stale copy used 1")]
         assert_same_behaviour(case, options, "portable")
-        plain = [e for e in observed(run_plain(case, options), "a") if e[1] == "print"]
-        assert plain == [(0, "print", "no fresh u with r")]
+        assert_same_behaviour(case, options, "internal-action")
