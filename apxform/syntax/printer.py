@@ -348,15 +348,20 @@ def _join(parts: list[str]) -> str:
 def _emit(items: tuple, file: str, source: str | None,
           originals: dict[int, tuple[object, int]]) -> list[str]:
     parts: list[str] = []
+    # New components that follow verbatim text start after a blank line, so a
+    # block a pass appends reads as a paragraph of its own in a golden diff.
+    after_verbatim = False
     for item in items:
         span = item.span
         found = originals.get(span.start) if span is not None and span.file == file else None
         if found is None or found[0].span != span:  # type: ignore[union-attr]
-            parts.append(print_item(item))
+            parts.append(("\n\n" if after_verbatim else "") + print_item(item))
+            after_verbatim = False
             continue
         original, lead = found
         assert source is not None
         leading = source[lead : span.start]
+        after_verbatim = original == item
         if original == item:
             parts.append(leading + source[span.start : span.end])
         elif type(item) is DirectiveBlock and type(original) is DirectiveBlock and (

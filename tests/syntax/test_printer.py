@@ -56,7 +56,17 @@ def test_new_items_are_printed_canonically_between_kept_ones() -> None:
     extra = dataclasses.replace(extra, span=None)
     items = (*program.items[:2], extra, *program.items[2:])
     out = print_program(dataclasses.replace(program, items=items))
-    assert '.print("hi ", N).\n+!new <- a.\n\n// farewell' in out
+    # after verbatim text a new item starts a paragraph of its own
+    assert '.print("hi ", N).\n\n+!new <- a.\n\n// farewell' in out
+
+
+def test_consecutive_new_items_stay_together() -> None:
+    program = parse_program(SOURCE)
+    new = [dataclasses.replace(parse_program(f"+!n{i} <- a.").items[0], span=None)
+           for i in (1, 2)]
+    items = (*program.items[:2], *new, *program.items[2:])
+    out = print_program(dataclasses.replace(program, items=items))
+    assert '.print("hi ", N).\n\n+!n1 <- a.\n+!n2 <- a.\n\n// farewell' in out
 
 
 def test_removed_item_takes_its_leading_comment_with_it() -> None:
