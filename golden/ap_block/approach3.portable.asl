@@ -11,6 +11,7 @@
 
 +?b[ap] <- .print("perceiving b").
 +?c[ap] <- .print("perceiving c").
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!update(B, T)[ap] : ap_updated(B, T).

@@ -13,6 +13,7 @@
 // below the directive: not rewritten (h keeps its AP-looking context as is)
 +!h : c[ap] <- .print("h").
 +!h <- .print("h without c").
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!reveal(B)[ap] <- ?B[ap].

@@ -10,4 +10,5 @@
 +!ap_on_added_alarm(V1)[rp].
 
 +?intruder(Z)[ap] <- camera(Z).
+
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

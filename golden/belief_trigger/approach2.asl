@@ -10,6 +10,7 @@
 +!ap_on_added_alarm(V1)[rp].
 
 +?intruder(Z)[ap] <- camera(Z).
+
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
    <- for (X = X) { ?X[ap] }.
 +!update(X[ap(T)])[ap].

@@ -12,4 +12,5 @@
 +!ap_on_added_alarm(V1)[rp, l_2].
 
 +?intruder(Z)[ap] <- camera(Z).
+
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

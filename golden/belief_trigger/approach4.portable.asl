@@ -12,4 +12,5 @@
 +!ap_on_added_alarm(V1)[rp, l_2].
 
 +?intruder(Z)[ap] <- camera(Z).
+
 +!reveal(B)[ap] <- for (B = B) { ?B[ap] }.

@@ -12,6 +12,7 @@
 +!ap_on_added_alarm(V1)[rp, l_2].
 
 +?intruder(Z)[ap] <- camera(Z).
+
 +!update(B, T)[ap] : ap_updated(B, T).
 +!update(B, T)[ap] <- .abolish(B); for (B = B) { ?B[ap] }.
 ap_updated(B, 0) :- B.

@@ -12,6 +12,7 @@
 
 +?victim(V, P)[ap] <- camera_scan(V).
 +?sighting(W, _)[ap] <- ask_operator(W).
+
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

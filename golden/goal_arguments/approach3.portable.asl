@@ -19,6 +19,7 @@
 
 +?victim(V, P)[ap] <- camera_scan(V).
 +?sighting(W, _)[ap] <- ask_operator(W).
+
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, l_1, source(Source)|Others].
 +!update(B, T)[ap] : ap_updated(B, T).

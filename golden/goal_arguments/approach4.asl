@@ -21,6 +21,7 @@
 
 +?victim(V, P)[ap] <- camera_scan(V).
 +?sighting(W, _)[ap] <- ask_operator(W).
+
 +!rescue(V)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !rescue(V)[ap, l_1, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -14,6 +14,7 @@
 +?near(X)[ap] <- sense_near.
 +?clear(X)[ap] <- sense_clear.
 +?far(X)[ap] <- sense_far.
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].

@@ -17,6 +17,7 @@
 
 +?d[ap]
     <- .print("Active perception plan for d").
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- ?X[ap].

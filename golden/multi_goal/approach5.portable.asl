@@ -27,6 +27,7 @@
 +?obstacle(D)[ap] <- sonar(D).
 +?station(S)[ap] <- scan_stations.
 +?busy(S)[ap] <- ask_station(S).
+
 +!patrol[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !patrol[ap, l_1, source(Source)|Others].
 +!recharge[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)

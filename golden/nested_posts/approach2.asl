@@ -14,6 +14,7 @@
 +!other <- .print("other").
 
 +?target(T)[ap] <- camera_on; .wait(10); camera_off.
+
 +!look[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !look[ap, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].

@@ -7,6 +7,7 @@
 +!g[rp] <- .print("p2").
 
 +?v(1)[ap] <- .print("look at 1"); sense(v).
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, source(Source)|Others].
 +!update(v(A1), T)[ap] : not v(1) = v(A1).

@@ -9,6 +9,7 @@
 +!g[rp, l_2] <- .print("p2").
 
 +?v(1)[ap] <- .print("look at 1"); sense(v).
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!reveal(v(A1))[ap] : not v(1) = v(A1).

@@ -12,6 +12,7 @@
 +!g(Y)[rp] : v(1) <- .print("second").
 
 +?v(X)[ap] <- sense(v).
+
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

@@ -13,6 +13,7 @@
 +!g(Y)[rp] : v(1) <- .print("second").
 
 +?v(X)[ap] <- sense(v).
+
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, source(Source)|Others].
 +!update(B, T)[ap] : ap_updated(B, T).

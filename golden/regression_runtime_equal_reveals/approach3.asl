@@ -14,6 +14,7 @@
 +!g(Y)[rp, l_2] : v(1) <- .print("second").
 
 +?v(X)[ap] <- sense(v).
+
 +!g(X)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g(X)[ap, l_1, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])

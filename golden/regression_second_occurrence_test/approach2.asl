@@ -13,6 +13,7 @@
 
 +?v(X)[ap] <- sense(v); .wait(40).
 +?z[ap] <- .print("z seen"); +z.
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].

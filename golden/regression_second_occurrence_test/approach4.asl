@@ -12,6 +12,7 @@
 
 +?v(X)[ap] <- sense(v); .wait(40).
 +?z[ap] <- .print("z seen"); +z.
+
 +!g[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !g[ap, l_1, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- ?X[ap].

@@ -103,6 +103,7 @@ open_victim(N) :- victim_position(N, _, _) & not taken(N) & not rescued(N) & not
     !go(X, Y, Z);
     .time(H, M, S, MS);
     +range[lu(H, M, S, MS)].
+
 +!drop_buoy(N)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !drop_buoy(N)[ap, source(Source)|Others].
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)

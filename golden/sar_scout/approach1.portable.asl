@@ -65,6 +65,7 @@ comm_spot(0, 4).                   // from here the radio reaches the rescuers' 
     !!back_to_path(PX, PY, Z).
 
 +!back_to_path(X, Y, Z) <- !go(X, Y, Z); -detour.
+
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, source(Source)|Others].
 +!reveal(B)[ap] <- ?B[ap].

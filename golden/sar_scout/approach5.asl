@@ -67,6 +67,7 @@ comm_spot(0, 4).                   // from here the radio reaches the rescuers' 
     !!back_to_path(PX, PY, Z).
 
 +!back_to_path(X, Y, Z) <- !go(X, Y, Z); -detour.
+
 +!broadcast(Force, Message)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !broadcast(Force, Message)[ap, l_1, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)]) <- ?X[ap].

@@ -10,6 +10,7 @@
 +!inspect(Area)[rp, source(Who)] <- .send(Who, tell, no_damage(Area)).
 
 +?damage(A, _)[ap] <- fly_over(A); take_picture(A).
+
 +!inspect(Area)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !inspect(Area)[ap, source(Source)|Others].
 +!reveal(X[ap(T)])[ap] <- for (X = X) { ?X[ap] }.

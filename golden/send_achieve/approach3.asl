@@ -12,6 +12,7 @@
 +!inspect(Area)[rp, l_2, source(Who)] <- .send(Who, tell, no_damage(Area)).
 
 +?damage(A, _)[ap] <- fly_over(A); take_picture(A).
+
 +!inspect(Area)[source(Source)|Others] : not .member(ap, Others) & not .member(rp, Others)
    <- !inspect(Area)[ap, l_1, source(Source)|Others].
 +!update(X[ap(T)])[ap] : not active_perception.isUpdated(X[ap(T)])
