@@ -266,6 +266,9 @@ class Mas:
         """
         self.start()
         finished = True
+        # After the clock moves, the world goes first: what it makes happen at
+        # the new instant (a percept, an action's result) is sensed in this round.
+        moved = False
         try:
             while True:
                 if max_cycles is not None and self.cycles >= max_cycles:
@@ -274,6 +277,9 @@ class Mas:
                     finished = False
                     return "time"
                 self.cycles += 1
+                if moved and self.env is not None:
+                    self.env.step(self.clock.now())
+                moved = False
                 busy = False
                 for ag in self.agents:
                     if ag.reasoning_cycle():
@@ -288,12 +294,15 @@ class Mas:
                 if wake is None:
                     if self._waiting_for_world():
                         self.clock.sleep_until(self.clock.now() + 10.0)
+                        moved = True
                         continue
                     if until is not None:
                         self.clock.sleep_until(until)
+                        moved = True
                         continue
                     return "quiescent"
                 self.clock.sleep_until(wake if until is None else min(wake, until))
+                moved = True
         except StopMAS:
             self.stopped = True
             return "stopMAS"

@@ -329,3 +329,39 @@ def test_an_action_answered_in_env_step_is_not_lost() -> None:
         +!m <- go; .print(after).
     """, env=LateEnvironment())
     assert lines == ["after"]
+
+
+class _Alarm:
+    """A world that raises ``alarm`` in its own ``step`` once the clock reaches ``at``."""
+
+    def __init__(self, at: float) -> None:
+        self.at = at
+        self.pending: list[Percept] = []
+        self.raised = False
+
+    def start(self, agents: object, clock: object) -> None: ...
+
+    def act(self, agent: str, action: object, done: object) -> None: ...
+
+    def perceive(self, agent: str) -> list[Percept]:
+        out, self.pending = self.pending, []
+        return out
+
+    def step(self, now: float) -> None:
+        if not self.raised and now >= self.at:
+            self.raised = True
+            self.pending.append(Percept(Literal("alarm")))
+
+    def next_wakeup(self) -> float | None:
+        return None if self.raised else self.at
+
+    def stop(self) -> None: ...
+
+
+def test_what_the_world_does_at_a_clock_jump_is_sensed_at_that_instant() -> None:
+    lines, _ = run("""
+        !m.
+        +!m <- .wait(5000); .print(timer).
+        +alarm <- .print(system.time - 1622548800000).
+    """, env=_Alarm(EPOCH_MS + 1000))
+    assert lines == ["1000", "timer"]
