@@ -18,7 +18,6 @@ program may post such goals, for ``entry_plans`` (docs/approaches.md).
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterator
 from typing import NamedTuple
 
@@ -34,11 +33,11 @@ from apxform.syntax.ast import (
     InitialGoal,
     ListTerm,
     Literal,
+    Number,
     Plan,
     Program,
-    Rule,
     Span,
-    Trigger,
+    String,
     Var,
     While,
 )
@@ -57,16 +56,26 @@ def goal_key(literal: Literal) -> tuple[bool, str, int]:
 
 def rewrite_goal_posts(node, entry: EntryAnnots):
     """``node`` with every ``!g``/``!!g`` of a goal in ``entry`` annotated; same object if none."""
-    if isinstance(node, Body):
-        formulas = tuple(rewrite_goal_posts(f, entry) for f in node.formulas)
+    # dispatch on the exact type (the AST has no subclasses), leaves first: most
+    # nodes met in a body are variables, numbers and arguments without posts
+    kind = type(node)
+    if kind is Var or kind is Number or kind is String:
+        return node
+    if kind is Body:
+        formulas = tuple([rewrite_goal_posts(f, entry) for f in node.formulas])
         return node if _same(formulas, node.formulas) else Body(formulas)
-    if isinstance(node, BodyLiteral):
+    if kind is BodyLiteral:
         term = node.term
-        if node.op in ("!", "!!") and isinstance(term, Literal) and goal_key(term) in entry:
-            return BodyLiteral(node.op, with_annots(term, *entry[goal_key(term)]))
+        if type(term) is Literal:
+            if node.op in ("!", "!!"):
+                annots = entry.get(goal_key(term))
+                if annots is not None:
+                    return BodyLiteral(node.op, with_annots(term, *annots))
+            if not term.args:
+                return node
         new = rewrite_goal_posts(term, entry)
         return node if new is term else BodyLiteral(node.op, new)
-    if isinstance(node, If):
+    if kind is If:
         branches = tuple((c, rewrite_goal_posts(b, entry)) for c, b in node.branches)
         else_body = None if node.else_body is None else rewrite_goal_posts(node.else_body, entry)
         if (
@@ -75,32 +84,45 @@ def rewrite_goal_posts(node, entry: EntryAnnots):
         ):
             return node
         return If(branches, else_body)
-    if isinstance(node, (While, For)):
+    if kind is While or kind is For:
         body = rewrite_goal_posts(node.body, entry)
-        return node if body is node.body else type(node)(node.condition, body)
-    if isinstance(node, Fork):
+        return node if body is node.body else kind(node.condition, body)
+    if kind is Fork:
         branches = tuple(rewrite_goal_posts(b, entry) for b in node.branches)
         return node if _same(branches, node.branches) else Fork(node.op, branches)
-    if isinstance(node, Plan):
+    if kind is Plan:
         if not any(goal_key(post) in entry for post in goal_posts(node)):
             return node  # the common case, found without rebuilding anything
-        body = rewrite_goal_posts(node.body, entry)
-        subplans = node.subplans
-        if subplans is not None:
-            subplans = tuple(rewrite_goal_posts(p, entry) for p in subplans)
-        if body is node.body and subplans is node.subplans:
+        return rewrite_plan_posts(node, entry)
+    if kind is Literal:
+        if not node.args:
             return node
-        # the span stays so the printer keeps the comments written before the plan
-        return dataclasses.replace(node, body=body, subplans=subplans)
-    if isinstance(node, Literal):
-        args = tuple(rewrite_goal_posts(a, entry) for a in node.args)
+        args = tuple([rewrite_goal_posts(a, entry) for a in node.args])
         return node if _same(args, node.args) else relit(node, args, node.annots, node.annots_tail)
-    if isinstance(node, ListTerm):
+    if kind is ListTerm:
         items = tuple(rewrite_goal_posts(i, entry) for i in node.items)
         return node if _same(items, node.items) else ListTerm(items, node.tail)
-    if isinstance(node, (Rule, Trigger)):
-        return node
     return node
+
+
+def rewrite_plan_posts(plan: Plan, entry: EntryAnnots) -> Plan:
+    """``plan`` with its posts annotated, for a caller that knows it posts a goal of ``entry``."""
+    body = rewrite_goal_posts(plan.body, entry)
+    subplans = plan.subplans
+    if subplans is not None:
+        subplans = tuple(rewrite_goal_posts(p, entry) for p in subplans)
+    if body is plan.body and subplans is plan.subplans:
+        return plan
+    # the span stays so the printer keeps the comments written before the plan
+    return Plan(
+        plan.trigger,
+        plan.context,
+        body,
+        plan.label,
+        plan.goal_condition,
+        subplans,
+        span=plan.span,
+    )
 
 
 def goal_posts(node: object) -> Iterator[Literal]:

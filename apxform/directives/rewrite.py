@@ -29,6 +29,7 @@ from apxform.directives.posts import (
     program_bare_posts,
     rewrite_goal_posts,
     rewrite_initial_goal,
+    rewrite_plan_posts,
 )
 from apxform.directives.runtime import RUNTIMES, common_items
 from apxform.directives.select import (
@@ -716,9 +717,11 @@ class _Rewrite:
     def _posts_annotated(self, plan: Plan, original: Plan, entry: EntryAnnots) -> Plan:
         """``plan`` (with ``original``'s body) with its AP goal posts annotated."""
         posted = self.posted.get(id(original))
-        if posted is not None and not any(key in entry for key in posted):
+        if posted is None:
+            return rewrite_goal_posts(plan, entry)
+        if not any(key in entry for key in posted):
             return plan  # most plans post no AP goal: known without walking them again
-        return rewrite_goal_posts(plan, entry)
+        return rewrite_plan_posts(plan, entry)
 
     def _included(self, items: tuple[Item, ...]) -> list[int | None]:
         result: list[int | None] = []

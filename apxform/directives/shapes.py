@@ -216,7 +216,21 @@ class GoalBuilder:
         for name in self._heads[goal_plan.index]:
             if name not in mapping and name in reserved:
                 mapping[name] = Var(self.fresh.new(name))
-        renamed = map_vars(strip_ap(trigger), lambda v: mapping.get(v.name, v))
+        # a variable mapped to a plain variable of its own name (the usual case: the
+        # entry variables are taken from a general trigger) needs no renaming pass
+        mapping = {
+            name: term
+            for name, term in mapping.items()
+            if not (
+                type(term) is Var
+                and term.name == name
+                and not term.annots
+                and term.annots_tail is None
+            )
+        }
+        renamed = strip_ap(trigger)
+        if mapping:
+            renamed = map_vars(renamed, lambda v: mapping.get(v.name, v))
         assert isinstance(renamed, Literal)
         guards: list[Term] = []
         if not general:
@@ -239,11 +253,14 @@ class GoalBuilder:
             literals.sort(key=_lifetime_rank)
         result = []
         for found in literals:
-            literal = map_vars(found.literal, lambda v: mapping.get(v.name, v))
+            literal, conjunct = found.literal, found.conjunct
+            if mapping:
+                literal = map_vars(literal, lambda v: mapping.get(v.name, v))
+                if conjunct is not None:
+                    conjunct = map_vars(conjunct, lambda v: mapping.get(v.name, v))
             assert isinstance(literal, Literal)
             test = None
-            if found.conjunct is not None:
-                conjunct = map_vars(found.conjunct, lambda v: mapping.get(v.name, v))
+            if conjunct is not None:
                 conjunct = self._free_vars_apart(conjunct, bound)
                 test = (
                     conjunct if isinstance(conjunct, UnOp) else UnOp("not", UnOp("not", conjunct))
