@@ -18,7 +18,6 @@ program may post such goals, for ``entry_plans`` (docs/approaches.md).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from typing import NamedTuple
 
 from apxform.directives.terms import relit, with_annots
@@ -125,39 +124,48 @@ def rewrite_plan_posts(plan: Plan, entry: EntryAnnots) -> Plan:
     )
 
 
-def goal_posts(node: object) -> Iterator[Literal]:
-    """The literals of every ``!g``/``!!g`` in a body, plan terms included."""
+def goal_posts(node: object) -> list[Literal]:
+    """The literals of every ``!g``/``!!g`` in a body, plan terms included, in source order."""
+    out: list[Literal] = []
+    _collect_posts(node, out)
+    return out
+
+
+def _collect_posts(node: object, out: list[Literal]) -> None:
+    # one list filled by direct recursion: nested generators cost a frame per level
+    # for every post, and every plan of the program is searched
     kind = type(node)
     if kind is Body:
         for formula in node.formulas:
-            yield from goal_posts(formula)
+            _collect_posts(formula, out)
     elif kind is BodyLiteral:
         term = node.term
-        if node.op in ("!", "!!") and type(term) is Literal:
-            yield term
-        elif type(term) is Literal and term.args:
-            for arg in term.args:
-                yield from goal_posts(arg)
+        if type(term) is Literal:
+            if node.op in ("!", "!!"):
+                out.append(term)
+            elif term.args:
+                for arg in term.args:
+                    _collect_posts(arg, out)
     elif kind is If:
         for _, body in node.branches:
-            yield from goal_posts(body)
+            _collect_posts(body, out)
         if node.else_body is not None:
-            yield from goal_posts(node.else_body)
+            _collect_posts(node.else_body, out)
     elif kind is While or kind is For:
-        yield from goal_posts(node.body)
+        _collect_posts(node.body, out)
     elif kind is Fork:
         for body in node.branches:
-            yield from goal_posts(body)
+            _collect_posts(body, out)
     elif kind is Plan:
-        yield from goal_posts(node.body)
+        _collect_posts(node.body, out)
         for plan in node.subplans or ():
-            yield from goal_posts(plan)
+            _collect_posts(plan, out)
     elif kind is Literal:
         for arg in node.args:
-            yield from goal_posts(arg)
+            _collect_posts(arg, out)
     elif kind is ListTerm:
         for item in node.items:
-            yield from goal_posts(item)
+            _collect_posts(item, out)
 
 
 #: internal actions after which a goal may arrive that no pass annotated: ``tellHow`` and

@@ -87,10 +87,16 @@ def find_ap_literals(
     if not marked:
         return []
     testable = _testable_conjuncts(plan.context)
-    return [
-        APLiteral(strip_ap(literal), lifetime, testable.get(id(literal)), literal.span)
-        for literal, lifetime in marked
-    ]
+    result = []
+    for literal, lifetime in marked:
+        conjunct = testable.get(id(literal))
+        # a conjunct ``b`` or ``not b`` holds ``b`` stripped already
+        if conjunct is None:
+            stripped = strip_ap(literal)
+        else:
+            stripped = conjunct.operand if type(conjunct) is UnOp else conjunct
+        result.append(APLiteral(stripped, lifetime, conjunct, literal.span))
+    return result
 
 
 def _marked(term: Term, out: list[tuple[Literal, int | float]]) -> None:
