@@ -626,8 +626,7 @@ class _Rewrite:
         self, owner: dict[int, tuple], groups: set[tuple], errors: list[Diagnostic]
     ) -> None:
         for plan in self.all_plans:
-            group = _group_key(plan)
-            if group in groups and id(plan) not in owner:
+            if id(plan) not in owner and _group_key(plan) in groups:
                 errors.append(
                     error(
                         "this plan is outside the rewritten part of the program, but it is "
@@ -708,9 +707,9 @@ class _Rewrite:
                 # a user plan's body may post any AP goal, its own too
                 plan = self._posts_annotated(plan, self.all_plans[origin], entry)
             if moved and position == 0:
-                plan = dataclasses.replace(plan, span=replaced.span)
+                plan = _respanned(plan, replaced.span)
             elif moved and origin == first:
-                plan = dataclasses.replace(plan, span=None)
+                plan = _respanned(plan, None)
             out.append(plan)
         return out
 
@@ -733,6 +732,19 @@ class _Rewrite:
             elif isinstance(item, Directive) and item.included is not None:
                 result.extend(self._included(item.included.items))
         return result
+
+
+def _respanned(plan: Plan, span: Span | None) -> Plan:
+    """``plan`` with another span, built directly (``dataclasses.replace`` costs ~4x)."""
+    return Plan(
+        plan.trigger,
+        plan.context,
+        plan.body,
+        plan.label,
+        plan.goal_condition,
+        plan.subplans,
+        span=span,
+    )
 
 
 def _reveal_calls(literal: Literal, needs: set[str], runtime: str) -> list[Literal]:

@@ -254,20 +254,31 @@ class GoalBuilder:
         result = []
         for found in literals:
             literal, conjunct = found.literal, found.conjunct
+            # the conjunct ``b`` / ``not b`` holds the AP literal itself (select.py)
+            inside = conjunct is not None and (
+                conjunct is literal or (type(conjunct) is UnOp and conjunct.operand is literal)
+            )
             if mapping:
                 literal = map_vars(literal, lambda v: mapping.get(v.name, v))
                 if conjunct is not None:
                     conjunct = map_vars(conjunct, lambda v: mapping.get(v.name, v))
             assert isinstance(literal, Literal)
             test = None
+            apart = None
             if conjunct is not None:
+                named = len(self.fresh.taken)
                 conjunct = self._free_vars_apart(conjunct, bound)
+                if inside and len(self.fresh.taken) == named:
+                    # no fresh name drawn: the literal's own pass would give the same term
+                    apart = conjunct.operand if type(conjunct) is UnOp else conjunct
                 test = (
                     conjunct if isinstance(conjunct, UnOp) else UnOp("not", UnOp("not", conjunct))
                 )
+            if apart is None:
+                apart = self._free_vars_apart(literal, bound)
             result.append(
                 _Reveal(
-                    literal=self._free_vars_apart(literal, bound),  # type: ignore[arg-type]
+                    literal=apart,  # type: ignore[arg-type]
                     lifetime=found.lifetime,
                     key=_key(literal, bound),
                     test=test,
@@ -294,7 +305,7 @@ class GoalBuilder:
 
     def _call(self, reveal: _Reveal, threaded: tuple[Term, Var] | None = None) -> BodyFormula:
         call = self._reveal_call(reveal, threaded)
-        if any(not v.is_anonymous for v in walk_term(reveal.literal) if type(v) is Var):
+        if var_names(reveal.literal):
             # the AP plan's bindings must not flow back into the deliberating goal
             self.needs.add("isolate")
         if not reveal.repeats:
