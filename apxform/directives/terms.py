@@ -235,8 +235,10 @@ def strip_ap(term: Term) -> Term:
 
 def with_annots(literal: Literal, *annots: Term) -> Literal:
     """``literal`` with ``annots`` put first (kept out if already present)."""
-    extra = tuple(a for a in annots if a not in literal.annots)
-    return relit(literal, literal.args, extra + literal.annots, literal.annots_tail)
+    present = literal.annots
+    # most literals given annotations here have none yet: nothing to keep out
+    extra = tuple([a for a in annots if a not in present]) if present else annots
+    return relit(literal, literal.args, extra + present, literal.annots_tail)
 
 
 def lit(functor: str, *args: Term, annots: tuple[Term, ...] = ()) -> Literal:
