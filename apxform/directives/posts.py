@@ -47,10 +47,10 @@ EntryAnnots = dict[tuple[bool, str, int], tuple[Literal, ...]]
 
 def goal_key(literal: Literal) -> tuple[bool, str, int]:
     """How goals are grouped: Jason's predicate indicator (the namespace kept in the functor)."""
-    functor = (
-        literal.functor if literal.namespace is None else f"{literal.namespace}::{literal.functor}"
-    )
-    return (literal.negated, functor, literal.arity)
+    namespace = literal.namespace
+    if namespace is None:
+        return (literal.negated, literal.functor, len(literal.args))
+    return (literal.negated, f"{namespace}::{literal.functor}", len(literal.args))
 
 
 def rewrite_goal_posts(node, entry: EntryAnnots):
