@@ -141,7 +141,8 @@ def rewrite(
 
     >>> from apxform.syntax.parser import parse_program
     >>> from apxform.syntax.printer import print_program
-    >>> result = rewrite(parse_program("!g. +!g : b[ap] <- go. +?b <- look."), Options.preset(2))
+    >>> source = "!g.\\n+!g : b[ap] <- go.\\n+?b <- look.\\n"
+    >>> result = rewrite(parse_program(source), Options.preset(2))
     >>> print(print_program(result.program).splitlines()[0])
     !g[ap].
     """
