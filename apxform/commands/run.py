@@ -41,22 +41,21 @@ def _usage(message: str) -> None:
 
 def _options(approach: int | None, flags: dict[str, str | None]) -> Any:
     """The validated option combination of a preset and the explicit flags, or None."""
-    from apxform.directives.options import InvalidOptions, Options
+    from apxform.directives.options import InvalidOptions, options_from
 
-    given = {name: value for name, value in flags.items() if value is not None}
-    if approach is None and not given:
-        return None
-    base = Options.preset(approach) if approach is not None else Options()
-    values = {name: getattr(base, name) for name in CHOICES}
     try:
-        return Options(**{**values, **given}).validate()
+        return options_from(approach, flags)
     except InvalidOptions as e:
         _usage(f"invalid options: {e}")
 
 
 def _transformer(options: Any) -> Any:
-    if options is None:
-        return None
+    """Rewrite every program with ``options``; ``None`` when no option was given."""
+    return None if options is None else _rewriter(options)
+
+
+def _rewriter(options: Any) -> Any:
+    """Rewrite a program (``options`` None: the program's own directives decide)."""
     from apxform.directives import rewrite
 
     def transform(program: Any) -> Any:
@@ -167,14 +166,18 @@ def run(source: str, approach: int | None, direct: int | None, annotation: str |
 
 def _mas2j_options(path: str) -> Any:
     """The approach a project selects with ``directives: apply_ap = active_perception.DirectiveN;``."""
-    from apxform.commands.transform import _MAS2J_DIRECTIVE
-    from apxform.directives.options import Options
+    from apxform.directives.options import InvalidOptions, preset_of_directive
     from apxform.syntax.mas2j import parse_mas2j
 
     with open(path, encoding="utf-8") as f:
         project = parse_mas2j(f.read(), path)
-    match = _MAS2J_DIRECTIVE.match(project.directives.get("apply_ap", "").strip())
-    return Options.preset(int(match.group(1))) if match else None
+    directive = project.directives.get("apply_ap")
+    if directive is None:
+        return None
+    try:
+        return preset_of_directive(directive)
+    except InvalidOptions as e:
+        _usage(f"{path}: {e}")
 
 
 def _asks_for_ap(items: Any) -> bool:
@@ -194,19 +197,10 @@ def _asks_for_ap(items: Any) -> bool:
 
 def _directive_transformer(options: Any) -> Any:
     """Rewrite only the programs that ask for AP themselves, with ``options`` if given."""
-    rewrite_with = _transformer(options) if options is not None else None
+    rewrite_with = _rewriter(options)
 
     def transform(program: Any) -> Any:
-        if not _asks_for_ap(program.items):
-            return program
-        if rewrite_with is not None:
-            return rewrite_with(program)
-        from apxform.directives import rewrite
-
-        result = rewrite(program, None)
-        for d in result.diagnostics:
-            click.echo(render(d, program.source), err=True)
-        return result.program
+        return rewrite_with(program) if _asks_for_ap(program.items) else program
 
     return transform
 

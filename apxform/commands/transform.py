@@ -38,7 +38,6 @@ CHOICES = {
     "expiry": ("time", "relevant-plans", "end-of-context"),
     "order": ("natural", "lifetime"),
 }
-_MAS2J_DIRECTIVE = re.compile(r"active_perception\.Directive(\d+)$")
 _APPLY_AP_ENTRY = re.compile(r"[ \t]*\bapply_ap\s*=\s*[\w.$]+\s*;[ \t]*\n?")
 _EMPTY_DIRECTIVES = re.compile(
     r"[ \t]*\bdirectives\s*:\s*(?=\}|\b(?:infrastructure|environment|executionControl|agents"
@@ -197,20 +196,12 @@ def run(request: Request) -> int:
 
 
 def _options(approach: int | None, flags: dict[str, str | None]):
-    from apxform.directives.options import InvalidOptions, Options
+    from apxform.directives.options import InvalidOptions, options_from
 
-    given = {k: v for k, v in flags.items() if v is not None}
-    if approach is None and not given:
-        return None
-    base = Options.preset(approach) if approach is not None else Options()
     try:
-        return Options(**{**_fields(base), **given}).validate()
+        return options_from(approach, flags)
     except InvalidOptions as exc:
         raise UsageProblem(f"invalid options: {exc}") from None
-
-
-def _fields(options: object) -> dict[str, str]:
-    return {name: getattr(options, name) for name in CHOICES}
 
 
 def _jobs(
@@ -322,7 +313,7 @@ def _collect_sources(program, sources: dict[str, str]) -> None:
 
 def _mas2j_jobs(mas2j: str, out_dir: str | None, in_place: bool, sources: dict[str, str]):
     """One job per agent source of the project, the approach of its directive, the new .mas2j."""
-    from apxform.directives.options import Options
+    from apxform.directives.options import InvalidOptions, preset_of_directive
     from apxform.syntax.includes import read_source
     from apxform.syntax.mas2j import parse_mas2j
 
@@ -334,12 +325,10 @@ def _mas2j_jobs(mas2j: str, out_dir: str | None, in_place: bool, sources: dict[s
     options = None
     directive = project.directives.get("apply_ap")
     if directive is not None:
-        match = _MAS2J_DIRECTIVE.search(directive)
-        if match is None or not 1 <= int(match.group(1)) <= 5:
-            raise UsageProblem(
-                f"{mas2j}: apply_ap = {directive} is not active_perception.Directive1..5"
-            )
-        options = Options.preset(int(match.group(1)))
+        try:
+            options = preset_of_directive(directive)
+        except InvalidOptions as e:
+            raise UsageProblem(f"{mas2j}: {e}") from None
     base = os.path.dirname(mas2j) or "."
     jobs: list[Job] = []
     seen: set[str] = set()

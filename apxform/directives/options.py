@@ -11,6 +11,7 @@ Options(annotation='beliefs', mode='individual', context='all', expiry='time', o
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass, fields
 from typing import Literal as TypingLiteral
 
@@ -102,3 +103,35 @@ def all_valid_options() -> list[Options]:
             continue
         result.append(options)
     return result
+
+
+_MAS2J_DIRECTIVE = re.compile(r"active_perception\.Directive(\d+)$")
+
+
+def preset_of_directive(directive: str) -> Options:
+    """The preset a ``.mas2j`` line ``apply_ap = active_perception.DirectiveN;`` selects.
+
+    >>> preset_of_directive("active_perception.Directive3") == Options.preset(3)
+    True
+    """
+    match = _MAS2J_DIRECTIVE.search(directive.strip())
+    if match is None or not 1 <= int(match.group(1)) <= 5:
+        raise InvalidOptions(f"apply_ap = {directive} is not active_perception.Directive1..5")
+    return Options.preset(int(match.group(1)))
+
+
+def options_from(approach: int | None, flags: dict[str, str | None]) -> Options | None:
+    """A preset (or the defaults) with the explicitly given option values, validated.
+
+    ``None`` when neither an approach nor any flag is given; raises
+    :class:`InvalidOptions` naming the violated constraint.
+
+    >>> options_from(3, {"order": "lifetime"}).order
+    'lifetime'
+    """
+    given = {name: value for name, value in flags.items() if value is not None}
+    if approach is None and not given:
+        return None
+    base = Options.preset(approach) if approach is not None else Options()
+    values = {name: getattr(base, name) for name in CHOICES}
+    return Options(**{**values, **given}).validate()

@@ -93,3 +93,13 @@ def test_the_environment_transport_filters_messages(tmp_path: pathlib.Path) -> N
     )
     assert sorted(invoke(open_project)[1].splitlines()) == ["[a] sent", "[b] heard a"]
     assert invoke(deaf_project)[1].splitlines() == ["[a] sent"]
+
+
+def test_an_unknown_mas2j_directive_is_refused(tmp_path: pathlib.Path) -> None:
+    write(tmp_path, "ag.asl", AGENT)
+    project = write(
+        tmp_path, "p.mas2j", "MAS p { agents: ag; directives: apply_ap = active_perception.Directive9; }"
+    )
+    code, output = invoke(project)
+    assert code == 2
+    assert "apply_ap = active_perception.Directive9 is not active_perception.Directive1..5" in output
